@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(sphtask VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPHTASK_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(SPHTASK_WERROR "Treat warnings as errors" OFF)
+option(SPHTASK_TESTS "Build the tests" ON)
+set(SPHTASK_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | empty")
+
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Flags shared by every target of the project.
+add_library(sphtask_flags INTERFACE)
+# No fused multiply-add contraction: the same expression rounds the same way everywhere, so a
+# symmetric pair update gives the bits of its two one-sided halves.
+target_compile_options(sphtask_flags INTERFACE -Wall -Wextra -ffp-contract=off
+  $<$<BOOL:${SPHTASK_WERROR}>:-Werror>)
+if(SPHTASK_NATIVE)
+  target_compile_options(sphtask_flags INTERFACE -march=native)
+endif()
+if(SPHTASK_SANITIZE)
+  target_compile_options(sphtask_flags INTERFACE -fsanitize=${SPHTASK_SANITIZE} -fno-omit-frame-pointer -g)
+  target_link_options(sphtask_flags INTERFACE -fsanitize=${SPHTASK_SANITIZE})
+endif()
+# The repository root is the include root: "tasks/grid.hpp", "io/ic_reader.hpp".
+target_include_directories(sphtask_flags INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+
+add_subdirectory(io)
+add_subdirectory(tasks)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(SPHTASK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,185 @@
+#pragma once
+// sphtask: Gadget-2 entropy SPH on a oneTBB task graph. The public API (no TBB, HDF5 or Eigen
+// types here): build an Engine from an initial-conditions file or from arrays, step it, read
+// its fields, write snapshots.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sphtask {
+
+// Everything the library throws derives from error; the message is one line that names the file,
+// field and particle (or the step, particle and quantity at run time).
+struct error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct input_error : error {  // bad initial conditions, arrays or settings
+  using error::error;
+};
+struct physics_error : error {  // numerical trouble while running
+  using error::error;
+};
+struct output_error : error {  // a snapshot could not be written
+  using error::error;
+};
+
+std::string_view version();
+
+inline constexpr double unlimited = std::numeric_limits<double>::infinity();
+
+// Names and defaults follow SWIFT's parameter file (SPH:..., TimeIntegration:..., Scheduler:...).
+struct Config {
+  // SPH
+  double gamma = 5.0 / 3.0;          // adiabatic index
+  double resolution_eta = 1.2348;    // h = eta (m/rho)^(1/D): about 48 neighbours in 3D
+  double h_tolerance = 1e-4;
+  int max_ghost_iterations = 30;
+  double h_max = unlimited;
+  double viscosity_alpha = 0.8;
+  double viscosity_beta = 3.0;
+  double CFL_condition = 0.1;
+  double max_volume_change = 1.4;
+  // TimeIntegration
+  double dt_min = 1e-10;             // a smaller time step stops the run (time-step collapse)
+  double dt_max = unlimited;
+  // Scheduler
+  int threads = 0;                   // 0: as many as the machine has
+  int block_particles = 256;         // particles per task block
+};
+
+// Particles given as plain arrays (3-vectors interleaved: x0 y0 z0 x1 ...; unused components of
+// 1D/2D problems must be equal for all particles, e.g. zero).
+struct ParticleArrays {
+  int dimension = 3;
+  std::array<double, 3> box{1, 1, 1};
+  double time = 0;
+  std::vector<double> position, velocity;   // 3 n each
+  std::vector<double> mass, internal_energy; // n each
+  std::vector<double> smoothing_length;      // n, or empty: a guess from the mean spacing
+  std::vector<std::int64_t> id;              // n, or empty: 1..n
+};
+
+struct StepInfo {
+  std::int64_t step = 0;
+  double time = 0, dt = 0;
+  double wall_seconds = 0;      // of this step
+  std::uint64_t updates = 0;    // particles updated in this step
+  bool rebuilt = false;         // particles re-sorted into cells before the step
+};
+
+// A field of the current state, in the engine's current particle order (match by "id").
+// Valid until the next step.
+struct FieldView {
+  std::string_view name;
+  int components = 1;
+  std::array<const double*, 3> data{};
+  std::size_t size = 0;
+};
+
+struct Totals {
+  double mass = 0, kinetic = 0, thermal = 0;
+  std::array<double, 3> momentum{};
+  double momentum_scale = 0;   // sum m |v|, the natural scale of momentum errors
+};
+
+struct GraphStats {
+  std::array<int, 3> cells{}, blocks{};
+  std::size_t nodes = 0, edges = 0, pair_tasks = 0;
+  std::vector<std::pair<std::string, std::size_t>> nodes_per_kind;
+  double build_seconds = 0;     // of the latest graph
+  int builds = 0;               // graphs built so far (one per cell-grid geometry)
+};
+
+struct MemoryStats {
+  std::size_t particle_bytes = 0;  // field arrays
+  std::size_t peak_rss_bytes = 0;  // whole process
+};
+
+// One executed task node of a recorded step (see Engine::record_timeline).
+struct TaskRecord {
+  std::string_view kind;
+  int a = -1, b = -1;         // block, or pair-task index
+  int thread = -1;
+  std::int64_t t0_ns = 0, t1_ns = 0;
+};
+
+struct RunPlan {
+  double t_end = unlimited;
+  std::int64_t max_steps = -1;          // -1: no limit
+  double snapshot_dt = 0;               // 0: no snapshots between the first and the last
+  std::vector<double> snapshot_times;   // explicit output times (with or instead of snapshot_dt)
+  std::string output_dir = ".";
+  std::string basename = "snapshot";    // snapshot_0000.hdf5, snapshot_0001.hdf5, ...
+};
+
+struct RunObserver {
+  std::function<void(const StepInfo&)> on_step;
+  std::function<void(const std::string& path, double time)> on_snapshot;
+};
+
+class Engine {
+ public:
+  static Engine from_file(const std::string& path, const Config& config = {});
+  static Engine from_arrays(const ParticleArrays& particles, const Config& config = {});
+  ~Engine();
+  Engine(Engine&&) noexcept;
+  Engine& operator=(Engine&&) noexcept;
+
+  int dimension() const;
+  std::size_t size() const;
+  double time() const;
+  std::int64_t steps() const;
+  double next_dt() const;  // the step the time-step criteria allow now
+
+  // One step, shortened so that time does not pass t_limit.
+  StepInfo step(double t_limit = unlimited);
+  // Steps until time == t_end exactly (the last step is shortened) or max_steps steps.
+  void run_until(double t_end, const std::function<void(const StepInfo&)>& on_step = {},
+                 std::int64_t max_steps = -1);
+  // run_until with snapshots: the initial state, each output time, and the final state.
+  void run(const RunPlan& plan, const RunObserver& observer = {});
+
+  FieldView field(std::string_view name) const;  // x v m h rho A u P v_pred a Adot v_sig ...
+  std::span<const std::int64_t> ids() const;
+  std::vector<std::string> field_names() const;
+  Totals totals() const;
+
+  void write_snapshot(const std::string& path) const;
+
+  // Record per-node start/end/thread of the following steps (off by default: it costs nothing off).
+  void record_timeline(bool on);
+  std::vector<TaskRecord> timeline() const;  // of the latest recorded step
+
+  GraphStats graph_stats() const;
+  MemoryStats memory() const;
+  const Config& config() const;
+
+ private:
+  struct Impl;
+  explicit Engine(std::unique_ptr<Impl>);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Lets this process run up to n threads (e.g. -t 4 on a 2-core machine, to test determinism).
+// Without one, an engine asking for more threads than cores gets as many as there are cores.
+// Keep it alive while engines run; the limit is process-wide, so only applications create it.
+class ThreadAllowance {
+ public:
+  explicit ThreadAllowance(int n);
+  ~ThreadAllowance();
+  ThreadAllowance(const ThreadAllowance&) = delete;
+  ThreadAllowance& operator=(const ThreadAllowance&) = delete;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sphtask

@@ -1,0 +1,269 @@
+// Engine::Impl owns the state and the step loop: it sizes the time step, runs the solver inside
+// its own task arena, and decides when to write snapshots.
+#include <sphtask/engine.hpp>
+#include <sphtask/version.hpp>
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "io/error.hpp"
+#include "io/ic_reader.hpp"
+#include "particle_setup.hpp"
+#include "snapshot.hpp"
+#include "tasks/hydro_solver.hpp"
+#include "tasks/physics/eos.hpp"
+
+namespace sphtask {
+
+std::string_view version() { return SPHTASK_VERSION_STRING; }
+
+struct Engine::Impl {
+  Config config;
+  int dimension = 3;
+  std::array<double, 3> box{};
+  double time = 0;
+  std::int64_t steps = 0;
+  double dt_next = 0;
+  bool recording = false;
+  tbb::task_arena arena;
+  std::unique_ptr<tasks::HydroSolver> solver;
+  mutable std::vector<double> derived;  // storage behind field("u") / field("P") views
+
+  Impl(const Config& c, io::InitialConditions ic)
+      : config(c), dimension(ic.dimension), box(ic.box), time(ic.time),
+        arena(c.threads > 0 ? c.threads : tbb::info::default_concurrency()) {
+    const tasks::HydroParams params = detail::hydro_params(config, dimension, box);
+    const bool entropy_given = ic.entropy_given;
+    guarded([&] {
+      solver = tasks::make_hydro_solver(detail::particles_from_ic(std::move(ic)), params);
+      dt_next = solver->initialise(entropy_given).dt_next;
+    });
+  }
+
+  // Runs f inside the engine's arena and turns the layers' exceptions into the public ones.
+  template <class F> void guarded(F&& f) {
+    try {
+      arena.execute(f);
+    } catch (const tasks::PhysicsError& e) {
+      throw physics_error(e.what());
+    } catch (const io::InputError& e) {
+      throw input_error(e.what());
+    } catch (const io::OutputError& e) {
+      throw output_error(e.what());
+    }
+  }
+
+  const tasks::Particles& particles() const { return solver->particles(); }
+
+  StepInfo step(double t_limit) {
+    const double room = t_limit - time;
+    if (!(room > 0)) throw error(fmt::format("step requested past the time limit {} (time is {})", t_limit, time));
+    double dt = std::min({dt_next, config.dt_max, room});
+    // Close enough to the limit (relative round-off): land on it exactly.
+    const bool to_limit = dt >= room * (1 - 1e-12);
+    if (to_limit) dt = room;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    tasks::StepReport rep;
+    guarded([&] { rep = solver->step(dt, steps + 1, recording); });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    ++steps;
+    time = to_limit ? t_limit : time + dt;
+    dt_next = rep.dt_next;
+    if (dt_next < config.dt_min)
+      throw physics_error(fmt::format(
+          "step {}: time step collapse: dt = {:.3e} is below TimeIntegration:dt_min = {:.3e}, set by particle ID {}",
+          steps, dt_next, config.dt_min, rep.dt_limiter_id));
+    return {steps, time, dt, wall, particles().size(), rep.sorted};
+  }
+
+  void write_snapshot(const std::string& path) const {
+    detail::write_snapshot(path, {particles(), config, dimension, box, time});
+  }
+};
+
+namespace {
+// Fails before the run starts, not at its first snapshot, when the directory cannot be written.
+void check_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw output_error(fmt::format("{}: cannot create the output directory: {}", dir, ec.message()));
+  const std::string probe = dir + "/.sphtask_write_test";
+  if (!std::ofstream(probe)) throw output_error(fmt::format("{}: the output directory is not writable", dir));
+  std::filesystem::remove(probe, ec);
+}
+}  // namespace
+
+Engine::Engine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+Engine& Engine::operator=(Engine&&) noexcept = default;
+
+Engine Engine::from_file(const std::string& path, const Config& config) {
+  io::InitialConditions ic;
+  try {
+    ic = io::read_ic(path);
+  } catch (const io::InputError& e) {
+    throw input_error(e.what());
+  }
+  return Engine(std::make_unique<Impl>(config, std::move(ic)));
+}
+
+Engine Engine::from_arrays(const ParticleArrays& arrays, const Config& config) {
+  return Engine(std::make_unique<Impl>(config, detail::ic_from_arrays(arrays)));
+}
+
+int Engine::dimension() const { return impl_->dimension; }
+std::size_t Engine::size() const { return impl_->particles().size(); }
+double Engine::time() const { return impl_->time; }
+std::int64_t Engine::steps() const { return impl_->steps; }
+double Engine::next_dt() const { return std::min(impl_->dt_next, impl_->config.dt_max); }
+const Config& Engine::config() const { return impl_->config; }
+
+StepInfo Engine::step(double t_limit) { return impl_->step(t_limit); }
+
+void Engine::run_until(double t_end, const std::function<void(const StepInfo&)>& on_step, std::int64_t max_steps) {
+  const std::int64_t first = impl_->steps;
+  while (impl_->time < t_end && (max_steps < 0 || impl_->steps - first < max_steps)) {
+    const StepInfo info = impl_->step(t_end);
+    if (on_step) on_step(info);
+  }
+}
+
+void Engine::run(const RunPlan& plan, const RunObserver& observer) {
+  if (plan.max_steps < 0 && !std::isfinite(plan.t_end)) throw input_error("run: give an end time or a step count");
+  if (plan.t_end <= impl_->time)
+    throw input_error(fmt::format("run: end time {} is not after the initial time {}", plan.t_end, impl_->time));
+  if (plan.snapshot_dt < 0) throw input_error(fmt::format("run: snapshot interval {} is negative", plan.snapshot_dt));
+
+  // Output times strictly inside (time, t_end); the initial and final states are always written.
+  std::set<double> outputs;
+  for (double t : plan.snapshot_times)
+    if (t > impl_->time && t < plan.t_end) outputs.insert(t);
+  if (plan.snapshot_dt > 0)
+    for (std::int64_t k = 1;; ++k) {
+      const double t = impl_->time + static_cast<double>(k) * plan.snapshot_dt;
+      if (t >= plan.t_end || k > 1000000) break;
+      outputs.insert(t);
+    }
+
+  check_output_dir(plan.output_dir);
+  int index = 0;
+  double last_written = -unlimited;
+  auto snapshot = [&] {
+    const std::string path = fmt::format("{}/{}_{:04d}.hdf5", plan.output_dir, plan.basename, index++);
+    write_snapshot(path);
+    last_written = impl_->time;
+    if (observer.on_snapshot) observer.on_snapshot(path, impl_->time);
+  };
+
+  snapshot();
+  const std::int64_t first = impl_->steps;
+  while (impl_->time < plan.t_end && (plan.max_steps < 0 || impl_->steps - first < plan.max_steps)) {
+    const double next_output = outputs.empty() ? plan.t_end : std::min(*outputs.begin(), plan.t_end);
+    const StepInfo info = impl_->step(next_output);
+    if (observer.on_step) observer.on_step(info);
+    if (!outputs.empty() && impl_->time >= *outputs.begin()) {
+      outputs.erase(outputs.begin());
+      snapshot();
+    }
+  }
+  if (last_written != impl_->time) snapshot();
+}
+
+FieldView Engine::field(std::string_view name) const {
+  const tasks::Particles& p = impl_->particles();
+  const std::size_t n = p.size();
+  if (name == "u" || name == "P") {
+    auto& out = impl_->derived;
+    out.resize(n);
+    const double g = impl_->config.gamma;
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = name == "u" ? physics::internal_energy_from_entropy(p.A[i], p.rho[i], g)
+                           : physics::pressure_from_entropy(p.A[i], p.rho[i], g);
+    return {name, 1, {out.data(), nullptr, nullptr}, n};
+  }
+  FieldView view;
+  p.for_each_field([&](const tasks::FieldInfo& info, std::span<const tasks::Particles::Column* const> cols) {
+    if (info.name != name) return;
+    view = {info.name, info.ncomp, {}, n};
+    for (int k = 0; k < info.ncomp; ++k) view.data[k] = cols[k]->data();
+  });
+  if (!view.data[0]) throw error(fmt::format("no field named '{}'", name));
+  return view;
+}
+
+std::span<const std::int64_t> Engine::ids() const { return impl_->particles().id; }
+
+std::vector<std::string> Engine::field_names() const {
+  std::vector<std::string> names;
+  impl_->particles().for_each_field(
+      [&](const tasks::FieldInfo& info, std::span<const tasks::Particles::Column* const>) {
+        names.emplace_back(info.name);
+      });
+  names.emplace_back("u");
+  names.emplace_back("P");
+  return names;
+}
+
+Totals Engine::totals() const {
+  const tasks::Particles& p = impl_->particles();
+  const int D = impl_->dimension;
+  Totals t;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double v2 = 0;
+    for (int d = 0; d < D; ++d) {
+      t.momentum[d] += p.m[i] * p.v[d][i];
+      v2 += p.v[d][i] * p.v[d][i];
+    }
+    t.mass += p.m[i];
+    t.kinetic += 0.5 * p.m[i] * v2;
+    t.momentum_scale += p.m[i] * std::sqrt(v2);
+    t.thermal += p.m[i] * physics::internal_energy_from_entropy(p.A[i], p.rho[i], impl_->config.gamma);
+  }
+  return t;
+}
+
+void Engine::write_snapshot(const std::string& path) const { impl_->write_snapshot(path); }
+
+void Engine::record_timeline(bool on) { impl_->recording = on; }
+
+std::vector<TaskRecord> Engine::timeline() const {
+  std::vector<TaskRecord> out;
+  for (const tasks::TaskRecord& r : impl_->solver->timeline())
+    if (r.thread >= 0) out.push_back({tasks::task_kind_name(r.kind), r.a, r.b, r.thread, r.t0, r.t1});
+  return out;
+}
+
+GraphStats Engine::graph_stats() const {
+  const tasks::GridInfo g = impl_->solver->grid_info();
+  GraphStats s;
+  s.cells = g.cells;
+  s.blocks = g.blocks;
+  s.nodes = g.graph_nodes;
+  s.edges = g.graph.edges;
+  s.pair_tasks = g.pair_tasks;
+  s.build_seconds = g.graph.build_seconds;
+  s.builds = g.graph_builds;
+  for (int k = 0; k < static_cast<int>(tasks::TaskKind::count); ++k)
+    s.nodes_per_kind.emplace_back(tasks::task_kind_name(static_cast<tasks::TaskKind>(k)), g.graph.nodes[k]);
+  return s;
+}
+
+MemoryStats Engine::memory() const {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return {impl_->particles().bytes(), static_cast<std::size_t>(usage.ru_maxrss) * 1024};
+}
+
+}  // namespace sphtask

@@ -1,0 +1,20 @@
+#pragma once
+// From what a user gives (an IC file, plain arrays, a Config) to what the solver takes.
+#include <sphtask/engine.hpp>
+
+#include "io/ic_reader.hpp"
+#include "tasks/hydro_solver.hpp"
+#include "tasks/particles.hpp"
+
+namespace sphtask::detail {
+
+// Validated arrays as an io::InitialConditions (the same checks as a file gets); throws input_error.
+io::InitialConditions ic_from_arrays(const ParticleArrays& arrays);
+
+// The particle store of a validated IC; u (or A when the IC holds entropies) goes into A.
+tasks::Particles particles_from_ic(io::InitialConditions ic);
+
+// Throws input_error for settings outside their range.
+tasks::HydroParams hydro_params(const Config& config, int dimension, const std::array<double, 3>& box);
+
+}  // namespace sphtask::detail

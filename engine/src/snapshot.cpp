@@ -1,0 +1,117 @@
+#include "snapshot.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/error.hpp"
+#include "io/snapshot_writer.hpp"
+#include "tasks/physics/eos.hpp"
+#include "tasks/physics/kernel.hpp"
+
+namespace sphtask::detail {
+
+namespace {
+
+double support_ratio(int dimension) {
+  using physics::kernel_gamma;
+  return dimension == 1 ? kernel_gamma<1> : dimension == 2 ? kernel_gamma<2> : kernel_gamma<3>;
+}
+
+std::vector<io::Attribute> hydro_scheme(const Config& c, int dimension) {
+  const double g = support_ratio(dimension);
+  const double unit_ball = dimension == 1 ? 2.0 : dimension == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
+  return {
+      {"Scheme", 0, "Gadget-2 version of SPH (Springel 2005)"},
+      {"Kernel function", 0, "Cubic spline (M4)"},
+      {"Smoothing length convention", 0,
+       "SWIFT (Dehnen & Aly 2012): kernel support H = gamma_K h, h = eta (m/rho)^(1/D)"},
+      {"Kernel gamma", g, ""},
+      {"Kernel eta", c.resolution_eta, ""},
+      {"Kernel target N_ngb", unit_ball * std::pow(g * c.resolution_eta, dimension), ""},
+      {"Smoothing length tolerance", c.h_tolerance, ""},
+      {"Max ghost iterations", static_cast<double>(c.max_ghost_iterations), ""},
+      {"Adiabatic index", c.gamma, ""},
+      {"Viscosity Model", 0, "Monaghan (1997) signal velocity with Balsara (1995) switch"},
+      {"Alpha viscosity", c.viscosity_alpha, ""},
+      {"Beta viscosity", c.viscosity_beta, ""},
+      {"CFL parameter", c.CFL_condition, ""},
+      {"Volume max change time-step", c.max_volume_change, ""},
+      {"Dimension", static_cast<double>(dimension), ""},
+      {"Time integration", 0, "kick-drift-kick leapfrog, predicted v and A in the force, global time step"},
+  };
+}
+
+std::vector<io::Attribute> parameters(const Config& c) {
+  auto num = [](std::string key, double v) { return io::Attribute{std::move(key), 0, fmt::format("{}", v)}; };
+  return {num("SPH:resolution_eta", c.resolution_eta),     num("SPH:h_tolerance", c.h_tolerance),
+          num("SPH:max_ghost_iterations", c.max_ghost_iterations), num("SPH:h_max", c.h_max),
+          num("SPH:viscosity_alpha", c.viscosity_alpha),   num("SPH:viscosity_beta", c.viscosity_beta),
+          num("SPH:CFL_condition", c.CFL_condition),       num("SPH:max_volume_change", c.max_volume_change),
+          num("SPH:gamma", c.gamma),                       num("TimeIntegration:dt_min", c.dt_min),
+          num("TimeIntegration:dt_max", c.dt_max),         num("Scheduler:threads", c.threads),
+          num("Scheduler:block_particles", c.block_particles)};
+}
+
+}  // namespace
+
+void write_snapshot(const std::string& path, const SnapshotState& s) {
+  const tasks::Particles& p = s.particles;
+  const std::size_t n = p.size();
+  const double gamma = s.config.gamma;
+
+  // Positions wrapped into the box (drifts do not wrap between re-sorts); u and P from the
+  // full-step entropy.
+  std::array<std::vector<double>, 3> x;
+  for (int d = 0; d < 3; ++d) {
+    x[d] = p.x[d];
+    if (d < s.dimension)
+      for (double& xi : x[d]) {
+        xi -= s.box[d] * std::floor(xi / s.box[d]);
+        if (xi >= s.box[d]) xi = 0;
+      }
+  }
+  std::vector<double> u(n), P(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = physics::internal_energy_from_entropy(p.A[i], p.rho[i], gamma);
+    P[i] = physics::pressure_from_entropy(p.A[i], p.rho[i], gamma);
+  }
+
+  using U = io::UnitExponents;
+  auto vec = [&](std::string name, std::string desc, U units, const std::array<std::vector<double>, 3>& c) {
+    return io::FieldView{std::move(name), std::move(desc), units, 3, {c[0].data(), c[1].data(), c[2].data()}, nullptr, n};
+  };
+  auto col = [&](std::string name, std::string desc, U units, const std::vector<double>& c) {
+    return io::FieldView{std::move(name), std::move(desc), units, 1, {c.data(), nullptr, nullptr}, nullptr, n};
+  };
+  const std::vector<io::FieldView> fields = {
+      vec("Coordinates", "Co-moving positions of the particles", {0, 1, 0, 0, 0}, x),
+      vec("Velocities", "Peculiar velocities of the particles at the last full step", {0, 1, -1, 0, 0}, p.v),
+      col("Masses", "Masses of the particles", {1, 0, 0, 0, 0}, p.m),
+      col("SmoothingLengths", "Smoothing lengths h (kernel support gamma_K h)", {0, 1, 0, 0, 0}, p.h),
+      col("Densities", "SPH densities of the particles", {1, -3, 0, 0, 0}, p.rho),
+      col("InternalEnergies", "Internal energies per unit mass from the full-step entropy", {0, 2, -2, 0, 0}, u),
+      col("Pressures", "Pressures from the full-step entropy", {1, -1, -2, 0, 0}, P),
+      col("Entropies", "Entropic functions A = P / rho^gamma at the last full step",
+          {static_cast<float>(1 - gamma), static_cast<float>(3 * gamma - 1), -2, 0, 0}, p.A),
+      io::FieldView{"ParticleIDs", "Unique IDs of the particles", {}, 1, {}, p.id.data(), n},
+  };
+
+  io::SnapshotHeader h;
+  h.dimension = s.dimension;
+  h.box = s.box;
+  h.time = s.time;
+  h.periodic = true;
+  h.n = n;
+  h.code_version = std::string(version());
+  h.hydro_scheme = hydro_scheme(s.config, s.dimension);
+  h.parameters = parameters(s.config);
+  try {
+    io::write_snapshot(path, h, fields);
+  } catch (const io::OutputError& e) {
+    throw output_error(e.what());
+  }
+}
+
+}  // namespace sphtask::detail

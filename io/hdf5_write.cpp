@@ -1,0 +1,85 @@
+#include "io/hdf5_write.hpp"
+
+#include <fmt/format.h>
+
+#include "io/error.hpp"
+
+namespace sphtask::io::detail {
+namespace {
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw OutputError(fmt::format("cannot write {}", what));
+}
+
+void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
+                     hsize_t count, const void* data) {
+  const h5::Dataspace space(H5Screate_simple(1, &count, nullptr));
+  const h5::Attribute attribute(
+      H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attribute) throw OutputError(fmt::format("cannot create attribute \"{}\"", name));
+  check(H5Awrite(attribute.get(), memory_type, data), fmt::format("attribute \"{}\"", name));
+}
+
+h5::Dataset write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
+                          int rank, const hsize_t* dims, const void* data) {
+  const h5::Dataspace space(H5Screate_simple(rank, dims, nullptr));
+  h5::Dataset dataset(
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!dataset) throw OutputError(fmt::format("cannot create dataset {}", name));
+  if (dims[0] > 0)
+    check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+          fmt::format("dataset {}", name));
+  return dataset;
+}
+
+}  // namespace
+
+h5::Group create_group(hid_t loc, const std::string& name) {
+  h5::Group group(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!group) throw OutputError(fmt::format("cannot create group {}", name));
+  return group;
+}
+
+void write_attribute(hid_t loc, const std::string& name, std::span<const double> values) {
+  write_attribute(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.size(), values.data());
+}
+void write_attribute(hid_t loc, const std::string& name, std::span<const float> values) {
+  write_attribute(loc, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, values.size(), values.data());
+}
+void write_attribute(hid_t loc, const std::string& name, std::span<const std::int32_t> values) {
+  write_attribute(loc, name, H5T_STD_I32LE, H5T_NATIVE_INT32, values.size(), values.data());
+}
+void write_attribute(hid_t loc, const std::string& name, std::span<const std::uint32_t> values) {
+  write_attribute(loc, name, H5T_STD_U32LE, H5T_NATIVE_UINT32, values.size(), values.data());
+}
+void write_attribute(hid_t loc, const std::string& name, std::span<const std::int64_t> values) {
+  write_attribute(loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values.size(), values.data());
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::string& text) {
+  const h5::Type type = h5::string_type(text.size());
+  const h5::Dataspace space(H5Screate(H5S_SCALAR));
+  const h5::Attribute attribute(
+      H5Acreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attribute) throw OutputError(fmt::format("cannot create attribute \"{}\"", name));
+  // An empty string is stored as one NUL byte: HDF5 has no zero-size string type.
+  check(H5Awrite(attribute.get(), type.get(), text.c_str()), fmt::format("attribute \"{}\"", name));
+}
+
+h5::Dataset write_dataset(hid_t loc, const std::string& name, const double* data, hsize_t n,
+                          hsize_t ncomp) {
+  const hsize_t dims[2] = {n, ncomp};
+  return write_dataset(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, ncomp == 1 ? 1 : 2, dims,
+                       data);
+}
+
+h5::Dataset write_dataset(hid_t loc, const std::string& name, const std::int64_t* ids, hsize_t n) {
+  return write_dataset(loc, name, H5T_STD_U64LE, H5T_NATIVE_INT64, 1, &n, ids);
+}
+
+void create_soft_link(hid_t loc, const std::string& target, const std::string& name) {
+  check(H5Lcreate_soft(target.c_str(), loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        fmt::format("soft link {} -> {}", name, target));
+}
+
+}  // namespace sphtask::io::detail

@@ -1,0 +1,222 @@
+#include "tasks/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sphtask::tasks {
+
+namespace {
+
+// Offsets o in {-1,0,1}^D whose first non-zero component is positive: one of each +-o pair.
+template <int D> std::vector<std::array<int, D>> half_shell() {
+  std::vector<std::array<int, D>> out;
+  std::array<int, D> o{};
+  const int total = static_cast<int>(std::pow(3, D));
+  for (int k = 0; k < total; ++k) {
+    int r = k;
+    for (int d = D - 1; d >= 0; --d) {
+      o[d] = r % 3 - 1;
+      r /= 3;
+    }
+    for (int d = 0; d < D; ++d) {
+      if (o[d] == 0) continue;
+      if (o[d] > 0) out.push_back(o);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+template <int D>
+CellGrid<D>::CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block)
+    : box_(box) {
+  for (int d = 0; d < D; ++d) {
+    n_[d] = static_cast<int>(std::floor(box[d] / min_width));
+    if (n_[d] < 1)
+      throw std::invalid_argument("box size " + std::to_string(box[d]) + " in dimension " + std::to_string(d) +
+                                  " is smaller than the kernel support plus drift margin " +
+                                  std::to_string(min_width) + "; the box must hold at least one cell");
+    width_[d] = box[d] / n_[d];
+  }
+  int cells = 1;
+  for (int d = 0; d < D; ++d) cells *= n_[d];
+  const double per_cell = std::max(1.0, static_cast<double>(n) / cells);
+  const int edge = std::max(1, static_cast<int>(std::lround(std::pow(particles_per_block / per_cell, 1.0 / D))));
+  for (int d = 0; d < D; ++d) {
+    edge_[d] = std::min(edge, n_[d]);
+    nb_[d] = (n_[d] + edge_[d] - 1) / edge_[d];
+  }
+  build_numbering();
+  build_pair_tasks();
+  cell_start_.assign(num_cells() + 1, 0);
+}
+
+template <int D> double CellGrid<D>::min_cell_width() const {
+  return *std::min_element(width_.begin(), width_.end());
+}
+
+template <int D> void CellGrid<D>::build_numbering() {
+  int cells = 1, blocks = 1;
+  for (int d = 0; d < D; ++d) {
+    cells *= n_[d];
+    blocks *= nb_[d];
+  }
+  coord_.clear();
+  coord_.reserve(cells);
+  id_of_lex_.assign(cells, -1);
+  block_first_cell_.clear();
+  // Blocks in lexicographic order, cells inside each block in lexicographic order.
+  std::array<int, D> b{};
+  for (int bl = 0; bl < blocks; ++bl) {
+    int r = bl;
+    for (int d = D - 1; d >= 0; --d) {
+      b[d] = r % nb_[d];
+      r /= nb_[d];
+    }
+    block_first_cell_.push_back(static_cast<int>(coord_.size()));
+    std::array<int, D> lo, hi;
+    int local = 1;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = b[d] * edge_[d];
+      hi[d] = std::min(n_[d], lo[d] + edge_[d]);
+      local *= hi[d] - lo[d];
+    }
+    for (int k = 0; k < local; ++k) {
+      std::array<int, D> c;
+      int q = k;
+      for (int d = D - 1; d >= 0; --d) {
+        const int extent = hi[d] - lo[d];
+        c[d] = lo[d] + q % extent;
+        q /= extent;
+      }
+      int lex = 0;
+      for (int d = 0; d < D; ++d) lex = lex * n_[d] + c[d];
+      id_of_lex_[lex] = static_cast<int>(coord_.size());
+      coord_.push_back(c);
+    }
+  }
+  block_first_cell_.push_back(static_cast<int>(coord_.size()));
+}
+
+template <int D> int CellGrid<D>::cell_id(const std::array<int, D>& c) const {
+  int lex = 0;
+  for (int d = 0; d < D; ++d) lex = lex * n_[d] + c[d];
+  return id_of_lex_[lex];
+}
+
+template <int D> void CellGrid<D>::build_pair_tasks() {
+  auto block_of = [&](const std::array<int, D>& c) {
+    int b = 0;
+    for (int d = 0; d < D; ++d) b = b * nb_[d] + c[d] / edge_[d];
+    return b;
+  };
+  const int blocks = num_blocks();
+  std::vector<PairTask<D>> by_owner(blocks);
+  for (int b = 0; b < blocks; ++b) by_owner[b].owner = b;
+
+  std::vector<std::array<int, D>> offsets = half_shell<D>();
+  offsets.insert(offsets.begin(), std::array<int, D>{});  // the cell with itself
+  for (int ci = 0; ci < num_cells(); ++ci) {
+    const std::array<int, D>& a = coord_[ci];
+    for (const auto& o : offsets) {
+      std::array<int, D> c, corner;
+      std::array<double, D> shift{};
+      for (int d = 0; d < D; ++d) {
+        c[d] = a[d] + o[d];
+        corner[d] = std::min(a[d], c[d]);
+        if (c[d] >= n_[d]) {
+          c[d] -= n_[d];
+          shift[d] = box_[d];
+        } else if (c[d] < 0) {
+          c[d] += n_[d];
+          shift[d] = -box_[d];
+        }
+        if (corner[d] < 0) corner[d] += n_[d];
+      }
+      const int cj = cell_id(c);
+      PairTask<D>& t = by_owner[block_of(corner)];
+      t.pairs.push_back({static_cast<std::uint32_t>(ci), static_cast<std::uint32_t>(cj), shift});
+      for (int blk : {block_of(a), block_of(c)})
+        if (std::find(t.touched.begin(), t.touched.end(), blk) == t.touched.end()) t.touched.push_back(blk);
+    }
+  }
+  // Fixed global order: by colour (parity of the owner's block coordinates), then by owner.
+  auto colour = [&](int b) {
+    int col = 0;
+    for (int d = D - 1; d >= 0; --d) {
+      col |= ((b % nb_[d]) & 1) << d;
+      b /= nb_[d];
+    }
+    return col;
+  };
+  tasks_.clear();
+  for (int col = 0; col < (1 << D); ++col)
+    for (int b = 0; b < blocks; ++b)
+      if (colour(b) == col && !by_owner[b].pairs.empty()) {
+        std::sort(by_owner[b].touched.begin(), by_owner[b].touched.end());
+        tasks_.push_back(std::move(by_owner[b]));
+      }
+}
+
+template <int D> int CellGrid<D>::cell_of(const std::array<double, 3>& x) const {
+  std::array<int, D> c;
+  for (int d = 0; d < D; ++d) c[d] = std::clamp(static_cast<int>(x[d] / width_[d]), 0, n_[d] - 1);
+  return cell_id(c);
+}
+
+template <int D> void CellGrid<D>::sort(Particles& p) {
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> cell(n);
+  std::vector<std::uint32_t> count(num_cells() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, 3> x{p.x[0][i], p.x[1][i], p.x[2][i]};
+    for (int d = 0; d < D; ++d) {
+      // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
+      double& xd = p.x[d][i];
+      xd -= box_[d] * std::floor(xd / box_[d]);
+      if (xd >= box_[d]) xd = 0;  // x slightly below 0 can round up to exactly the box size
+      x[d] = xd;
+    }
+    cell[i] = static_cast<std::uint32_t>(cell_of(x));
+    ++count[cell[i] + 1];
+  }
+  for (int c = 0; c < num_cells(); ++c) count[c + 1] += count[c];
+  cell_start_ = count;
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[count[cell[i]]++] = static_cast<std::uint32_t>(i);
+  p.permute(order);
+}
+
+template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>::stencil(int cell) const {
+  std::vector<std::pair<int, std::array<double, D>>> out;
+  const std::array<int, D>& a = coord_[cell];
+  const int total = static_cast<int>(std::pow(3, D));
+  for (int k = 0; k < total; ++k) {
+    std::array<int, D> c;
+    std::array<double, D> shift{};
+    int r = k;
+    for (int d = D - 1; d >= 0; --d) {
+      c[d] = a[d] + r % 3 - 1;
+      r /= 3;
+      if (c[d] >= n_[d]) {
+        c[d] -= n_[d];
+        shift[d] = box_[d];
+      } else if (c[d] < 0) {
+        c[d] += n_[d];
+        shift[d] = -box_[d];
+      }
+    }
+    out.emplace_back(cell_id(c), shift);
+  }
+  return out;
+}
+
+template class CellGrid<1>;
+template class CellGrid<2>;
+template class CellGrid<3>;
+
+}  // namespace sphtask::tasks

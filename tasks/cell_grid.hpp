@@ -1,0 +1,82 @@
+#pragma once
+// A uniform periodic grid of cells no narrower than the largest kernel support (plus room for
+// drift), grouped into blocks of cells: a block is the unit of work of one task node.
+//
+// Cells are numbered block-major (all cells of block 0, then block 1, ...), and particles are
+// counting-sorted by cell, so every cell and every block is one contiguous particle range.
+//
+// Interactions: every pair of neighbouring cells (and every cell with itself) is listed once, with
+// the periodic shift of its second cell. A pair belongs to the block holding the pair's lower
+// corner cell (component-wise minimum of the two cells' coordinates), so each pair task touches
+// only the blocks owner + {0,1}^D: at most 2^D blocks, and each block is touched by at most 2^D
+// pair tasks. Tasks are ordered by colour (owner block parity), so tasks of one colour touch
+// disjoint blocks when the block counts are even; that order is the fixed chain order.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tasks/particles.hpp"
+
+namespace sphtask::tasks {
+
+template <int D> struct CellPair {
+  std::uint32_t ci, cj;
+  std::array<double, D> shift;  // x_j + shift is the image of cell cj next to cell ci
+  bool is_self() const { return ci == cj && shift == std::array<double, D>{}; }
+};
+
+template <int D> struct PairTask {
+  int owner;                       // block of the lower corner of every pair in the task
+  std::vector<int> touched;        // distinct blocks whose particles the task reads and writes
+  std::vector<CellPair<D>> pairs;
+};
+
+// Cell-grid geometry. Dimensions beyond D are not gridded.
+template <int D> class CellGrid {
+ public:
+  // Cells at least min_width wide; blocks of about particles_per_block particles for n particles.
+  // Throws std::invalid_argument if the box is narrower than min_width in some dimension.
+  CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block);
+
+  const std::array<int, D>& cells_per_dim() const { return n_; }
+  const std::array<int, D>& blocks_per_dim() const { return nb_; }
+  const std::array<int, D>& block_edge() const { return edge_; }
+  double min_cell_width() const;
+  int num_cells() const { return static_cast<int>(coord_.size()); }
+  int num_blocks() const { return static_cast<int>(block_first_cell_.size()) - 1; }
+
+  // Sorts particles by cell (stable counting sort), wrapping positions into the box first.
+  void sort(Particles& p);
+
+  // Particle ranges from the last sort.
+  std::uint32_t cell_begin(int c) const { return cell_start_[c]; }
+  std::uint32_t cell_end(int c) const { return cell_start_[c + 1]; }
+  std::uint32_t block_begin(int b) const { return cell_start_[block_first_cell_[b]]; }
+  std::uint32_t block_end(int b) const { return cell_start_[block_first_cell_[b + 1]]; }
+  int block_first_cell(int b) const { return block_first_cell_[b]; }
+
+  // All 3^D neighbour cells of c (itself included), with shifts; repeated cells with different
+  // shifts are distinct periodic images.
+  std::vector<std::pair<int, std::array<double, D>>> stencil(int c) const;
+
+  // Pair tasks in their fixed global (chain) order.
+  const std::vector<PairTask<D>>& pair_tasks() const { return tasks_; }
+
+  int cell_of(const std::array<double, 3>& x) const;
+
+ private:
+  int cell_id(const std::array<int, D>& c) const;
+  void build_numbering();
+  void build_pair_tasks();
+
+  std::array<double, 3> box_;
+  std::array<int, D> n_{}, nb_{}, edge_{};
+  std::array<double, D> width_{};
+  std::vector<std::array<int, D>> coord_;  // cell id -> coordinates
+  std::vector<int> id_of_lex_;             // lexicographic cell index -> cell id
+  std::vector<int> block_first_cell_;      // block b holds cells [first[b], first[b+1])
+  std::vector<std::uint32_t> cell_start_;  // cell c holds particles [start[c], start[c+1])
+  std::vector<PairTask<D>> tasks_;
+};
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,108 @@
+#pragma once
+// The ghost of one block: finish the density sums, iterate h to the target neighbour number
+// (recomputing the sums of unconverged particles by a gather over their stencil), then prepare
+// the force inputs and clear the force accumulators.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "tasks/cell_grid.hpp"
+#include "tasks/interactions.hpp"
+#include "tasks/physics/eos.hpp"
+#include "tasks/physics/hydro.hpp"
+
+namespace sphtask::tasks {
+
+struct GhostParams {
+  double eta, tolerance, gamma;
+  double h_max;         // user limit on h
+  double h_cell_limit;  // largest h the cell grid can serve this step
+  int max_iterations;
+  bool entropy_from_u;  // first pass: A holds u; write A_pred = A(u, rho)
+};
+
+struct GhostReport {
+  int max_iterations = 0;         // most density evaluations any particle of the block needed
+  std::uint32_t recomputed = 0;   // particle-evaluations done by the gather
+  std::uint32_t capped = 0;       // particles whose h was held at the cell limit
+  std::int64_t failed = -1;       // first particle that did not converge (index), or -1
+  double failed_h = 0, failed_wcount = 0;
+};
+
+template <int D>
+GhostReport ghost_block(const CellGrid<D>& grid, Particles& p, int block, const GhostParams& gp) {
+  using namespace physics;
+  GhostReport rep;
+  const DensityView<D> dv(p);
+  const double h_limit = std::min(gp.h_max, gp.h_cell_limit);
+
+  struct Pending {
+    std::uint32_t i;
+    int cell;
+    double h;
+    HBracket bracket;
+  };
+  std::vector<Pending> pending;
+
+  auto finish = [&](std::uint32_t i, const DensitySums<D>& s, bool at_limit) {
+    dv.store(i, s);
+    if (at_limit && gp.h_cell_limit < gp.h_max) ++rep.capped;
+    if (gp.entropy_from_u) p.A_pred[i] = entropy_from_internal_energy(p.A[i], s.rho, gp.gamma);
+    const ForceInputs f = prepare_force<D>(s, p.A_pred[i], p.h[i], gp.gamma);
+    p.pterm[i] = f.pterm;
+    p.c[i] = f.c;
+    p.balsara[i] = f.balsara;
+    for (int d = 0; d < D; ++d) p.a[d][i] = 0;
+    p.Adot[i] = 0;
+    p.v_sig[i] = f.c;  // an isolated particle still has a sound-crossing time step
+  };
+
+  const int c0 = grid.block_first_cell(block), c1 = grid.block_first_cell(block + 1);
+  for (int c = c0; c < c1; ++c)
+    for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
+      const DensitySums<D> s = end_density<D>(dv.load(i), p.m[i], p.h[i]);
+      HBracket bracket;
+      const HStep step = h_iteration_step<D>(s, p.h[i], bracket, gp.eta, gp.tolerance, h_limit);
+      if (step.converged) finish(i, s, step.at_limit);
+      else pending.push_back({i, c, step.h, bracket});
+    }
+  rep.max_iterations = pending.empty() ? 1 : 2;
+
+  std::vector<std::pair<Range, std::array<double, D>>> cells;
+  int current_cell = -1;
+  for (int iteration = 2; !pending.empty(); ++iteration) {
+    if (iteration > gp.max_iterations) {
+      const Pending& f = pending.front();
+      rep.failed = f.i;
+      rep.failed_h = f.h;
+      rep.failed_wcount = p.wcount[f.i];
+      break;
+    }
+    rep.max_iterations = iteration;
+    std::size_t kept = 0;
+    for (Pending& q : pending) {
+      if (q.cell != current_cell) {  // pending particles are in cell order
+        cells.clear();
+        for (const auto& [c, shift] : grid.stencil(q.cell))
+          cells.push_back({Range{grid.cell_begin(c), grid.cell_end(c)}, shift});
+        current_cell = q.cell;
+      }
+      p.h[q.i] = q.h;
+      const DensitySums<D> s = end_density<D>(density_gather<D>(dv, q.i, q.h, cells), p.m[q.i], q.h);
+      ++rep.recomputed;
+      const HStep step = h_iteration_step<D>(s, q.h, q.bracket, gp.eta, gp.tolerance, h_limit);
+      if (step.converged) {
+        finish(q.i, s, step.at_limit);
+      } else {
+        p.wcount[q.i] = s.wcount;
+        q.h = step.h;
+        pending[kept++] = q;
+      }
+    }
+    pending.resize(kept);
+  }
+  return rep;
+}
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,318 @@
+#include "tasks/hydro_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tasks/cell_grid.hpp"
+#include "tasks/ghost.hpp"
+#include "tasks/interactions.hpp"
+#include "tasks/physics/integrator.hpp"
+
+namespace sphtask::tasks {
+
+namespace {
+
+// What each block node reports; one writer per field per fire, padded against false sharing.
+struct alignas(64) BlockSlot {
+  double drift_since_sort = 0;  // bound on any particle's displacement since the last sort
+  GhostReport ghost;
+  double dt_min = 0;
+  std::uint32_t dt_particle = 0;
+  double h_max = 0, v_max = 0, a_max = 0;
+  std::int64_t bad = -1;        // first particle with a non-finite or unphysical value
+  const char* bad_what = "";
+};
+
+template <int D> class Solver final : public HydroSolver {
+ public:
+  Solver(Particles particles, const HydroParams& params) : prm_(params), p_(std::move(particles)) {}
+
+  StepReport initialise(bool entropy_given) override {
+    double h_max = *std::max_element(p_.h.begin(), p_.h.end());
+    for (int attempt = 0;; ++attempt) {
+      regrid(physics::kernel_gamma<D> * h_max * prm_.cell_margin);
+      dt_ = 0;
+      entropy_from_u_ = !entropy_given;
+      h_cell_limit_ = grid_->min_cell_width() / physics::kernel_gamma<D>;
+      graph_->fire(false);
+      StepReport rep = report(0);
+      if (rep.h_capped == 0) {
+        if (entropy_from_u_) p_.A = p_.A_pred;
+        entropy_from_u_ = false;
+        rep.regridded = true;
+        return rep;
+      }
+      // Some h wanted more than the cells allow: start again with wider cells (A still holds u).
+      if (attempt == 8) fail_capped(0);
+      h_max = rep.h_max * 2;
+    }
+  }
+
+  StepReport step(double dt, std::int64_t step, bool record) override {
+    using physics::kernel_gamma;
+    step_ = step;
+    double drifted = 0, h_max = 0, v_max = 0, a_max = 0;
+    for (const BlockSlot& s : slots_) {
+      drifted = std::max(drifted, s.drift_since_sort);
+      h_max = std::max(h_max, s.h_max);
+      v_max = std::max(v_max, s.v_max);
+      a_max = std::max(a_max, s.a_max);
+    }
+    const double this_drift = (v_max + 0.5 * a_max * dt) * dt;
+    const double support = kernel_gamma<D> * h_max;
+    // Room for h to grow 10% in the ghost before the cells would be too small.
+    auto fits = [&](double moved) { return 1.1 * support + 2 * moved <= grid_->min_cell_width(); };
+    bool sorted = false, regridded = false;
+    if (!fits(drifted + this_drift)) {
+      sorted = true;
+      if (!fits(this_drift) || cells_could_halve(support, this_drift)) {
+        regrid(prm_.cell_margin * support + 2 * this_drift);
+        regridded = true;
+      } else {
+        sort();
+      }
+      drifted = 0;
+    }
+    dt_ = dt;
+    h_cell_limit_ = (grid_->min_cell_width() - 2 * (drifted + this_drift)) / kernel_gamma<D>;
+    graph_->fire(record);
+    // Particles capped at h_cell_limit_ keep fewer neighbours than the target for this one step
+    // (reported); their h now fills the cells, so the next step re-grids.
+    StepReport rep = report(step);
+    rep.sorted = sorted;
+    rep.regridded = regridded;
+    return rep;
+  }
+
+  const Particles& particles() const override { return p_; }
+  const std::vector<TaskRecord>& timeline() const override { return graph_->records(); }
+
+  GridInfo grid_info() const override {
+    GridInfo g;
+    for (int d = 0; d < D; ++d) {
+      g.cells[d] = grid_->cells_per_dim()[d];
+      g.blocks[d] = grid_->blocks_per_dim()[d];
+    }
+    g.cell_width = grid_->min_cell_width();
+    g.pair_tasks = grid_->pair_tasks().size();
+    g.graph = graph_->counts();
+    g.graph_nodes = graph_->num_nodes();
+    g.graph_builds = graph_builds_;
+    return g;
+  }
+
+ private:
+  bool cells_could_halve(double support, double moved) const {
+    const double w = prm_.cell_margin * support + 2 * moved;
+    for (int d = 0; d < D; ++d)
+      if (std::floor(prm_.box[d] / w) < 2 * grid_->cells_per_dim()[d]) return false;
+    return true;
+  }
+
+  void regrid(double min_width) {
+    try {
+      grid_ = std::make_unique<CellGrid<D>>(prm_.box, min_width, p_.size(), prm_.block_particles);
+    } catch (const std::invalid_argument& e) {
+      throw PhysicsError(fmt::format("step {}: {} (largest h {:.6g})", step_, e.what(),
+                                     *std::max_element(p_.h.begin(), p_.h.end())));
+    }
+    slots_.assign(grid_->num_blocks(), BlockSlot{});
+    sort();
+    build_graph();
+  }
+
+  void sort() {
+    grid_->sort(p_);
+    for (BlockSlot& s : slots_) s.drift_since_sort = 0;
+  }
+
+  Range block_range(int b) const { return {grid_->block_begin(b), grid_->block_end(b)}; }
+
+  void build_graph() {
+    GraphTopology topo;
+    topo.num_blocks = grid_->num_blocks();
+    for (const PairTask<D>& t : grid_->pair_tasks()) topo.pair_task_blocks.push_back(t.touched);
+    GraphBodies bodies;
+    bodies.kick1 = [this](int b) { kick(b); };
+    bodies.drift = [this](int b) { drift(b); };
+    bodies.density = [this](int t) { density(t); };
+    bodies.ghost = [this](int b) { ghost(b); };
+    bodies.force = [this](int t) { force(t); };
+    bodies.kick2 = [this](int b) { end_force_and_kick(b); };
+    bodies.timestep = [this](int b) { timestep(b); };
+    bodies.collect = [] {};  // the host reduces the per-block slots after the fire
+    graph_ = std::make_unique<TaskGraph>(topo, std::move(bodies));
+    ++graph_builds_;
+  }
+
+  // ---- node bodies --------------------------------------------------------------------------
+
+  void kick(int b) {
+    if (dt_ == 0) return;
+    const Range r = block_range(b);
+    for (int d = 0; d < D; ++d)
+      for (std::uint32_t i = r.begin; i < r.end; ++i) p_.v[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt_);
+    for (std::uint32_t i = r.begin; i < r.end; ++i) p_.A[i] = physics::half_kick(p_.A[i], p_.Adot[i], dt_);
+  }
+
+  void drift(int b) {
+    const Range r = block_range(b);
+    const DensityView<D> dv(p_);
+    double v2_max = 0;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      double v2 = 0;
+      for (int d = 0; d < D; ++d) {
+        p_.x[d][i] = physics::drift(p_.x[d][i], p_.v[d][i], dt_);
+        p_.v_pred[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt_);
+        v2 += p_.v[d][i] * p_.v[d][i];
+      }
+      v2_max = std::max(v2_max, v2);
+      p_.A_pred[i] = physics::half_kick(p_.A[i], p_.Adot[i], dt_);
+      p_.h[i] = std::min(physics::predict_h<D>(p_.h[i], p_.div_v[i], dt_), h_cell_limit_);
+      dv.clear(i);
+    }
+    slots_[b].drift_since_sort += std::sqrt(v2_max) * dt_;
+  }
+
+  void density(int t) {
+    const DensityView<D> dv(p_);
+    for (const CellPair<D>& cp : grid_->pair_tasks()[t].pairs) {
+      const Range ri{grid_->cell_begin(cp.ci), grid_->cell_end(cp.ci)};
+      const Range rj{grid_->cell_begin(cp.cj), grid_->cell_end(cp.cj)};
+      density_cells<D, true>(dv, ri, rj, cp.shift, cp.is_self());
+    }
+  }
+
+  void ghost(int b) {
+    GhostParams gp{prm_.eta,  prm_.h_tolerance, prm_.gamma, prm_.h_max, h_cell_limit_, prm_.max_ghost_iterations,
+                   entropy_from_u_};
+    slots_[b].ghost = ghost_block<D>(*grid_, p_, b, gp);
+  }
+
+  void force(int t) {
+    const ForceView<D> fv(p_);
+    for (const CellPair<D>& cp : grid_->pair_tasks()[t].pairs) {
+      const Range ri{grid_->cell_begin(cp.ci), grid_->cell_end(cp.ci)};
+      const Range rj{grid_->cell_begin(cp.cj), grid_->cell_end(cp.cj)};
+      force_cells<D, true>(fv, ri, rj, cp.shift, cp.is_self(), prm_.viscosity);
+    }
+  }
+
+  void end_force_and_kick(int b) {
+    const Range r = block_range(b);
+    for (std::uint32_t i = r.begin; i < r.end; ++i)
+      p_.Adot[i] = physics::end_force_entropy_rate(p_.Adot[i], p_.rho[i], prm_.gamma);
+    kick(b);
+  }
+
+  void timestep(int b) {
+    const Range r = block_range(b);
+    BlockSlot& s = slots_[b];
+    s.dt_min = std::numeric_limits<double>::infinity();
+    s.h_max = s.v_max = s.a_max = 0;
+    s.bad = -1;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      const double dt = physics::timestep<D>(p_.h[i], p_.v_sig[i], p_.div_v[i], prm_.cfl, prm_.max_volume_change);
+      if (dt < s.dt_min) {
+        s.dt_min = dt;
+        s.dt_particle = i;
+      }
+      double v2 = 0, a2 = 0;
+      for (int d = 0; d < D; ++d) {
+        v2 += p_.v[d][i] * p_.v[d][i];
+        a2 += p_.a[d][i] * p_.a[d][i];
+      }
+      s.h_max = std::max(s.h_max, p_.h[i]);
+      s.v_max = std::max(s.v_max, v2);
+      s.a_max = std::max(s.a_max, a2);
+      if (s.bad < 0) {
+        const char* what = !std::isfinite(a2)              ? "acceleration"
+                           : !std::isfinite(v2)            ? "velocity"
+                           : !(p_.rho[i] > 0)              ? "density"
+                           : !(p_.A[i] > 0) || !std::isfinite(p_.A[i]) ? "entropy"
+                           : !std::isfinite(p_.Adot[i])    ? "entropy rate"
+                           : !(p_.h[i] > 0) || !std::isfinite(p_.h[i]) ? "smoothing length"
+                                                           : nullptr;
+        if (what) {
+          s.bad = i;
+          s.bad_what = what;
+        }
+      }
+    }
+    s.v_max = std::sqrt(s.v_max);
+    s.a_max = std::sqrt(s.a_max);
+  }
+
+  // ---- after a fire ---------------------------------------------------------------------------
+
+  StepReport report(std::int64_t step) {
+    StepReport rep;
+    rep.dt_next = std::numeric_limits<double>::infinity();
+    for (const BlockSlot& s : slots_) {
+      if (s.ghost.failed >= 0) fail_ghost(s.ghost);
+      if (s.bad >= 0) fail_value(s.bad, s.bad_what);
+      rep.ghost_iterations = std::max(rep.ghost_iterations, s.ghost.max_iterations);
+      rep.ghost_recomputed += s.ghost.recomputed;
+      rep.h_capped += s.ghost.capped;
+      rep.h_max = std::max(rep.h_max, s.h_max);
+      if (s.dt_min < rep.dt_next) {
+        rep.dt_next = s.dt_min;
+        rep.dt_limiter_id = p_.id[s.dt_particle];
+      }
+    }
+    (void)step;
+    return rep;
+  }
+
+  std::string describe(std::int64_t i) const {
+    return fmt::format("particle ID {} at ({:.6g}, {:.6g}, {:.6g}) with h={:.6g} rho={:.6g} A={:.6g}", p_.id[i],
+                       p_.x[0][i], p_.x[1][i], p_.x[2][i], p_.h[i], p_.rho[i], p_.A_pred[i]);
+  }
+
+  [[noreturn]] void fail_ghost(const GhostReport& g) const {
+    throw PhysicsError(fmt::format(
+        "step {}: smoothing length iteration did not converge in {} iterations for {} (last h={:.6g}, "
+        "neighbour number {:.6g}, target {:.6g})",
+        step_, prm_.max_ghost_iterations, describe(g.failed), g.failed_h,
+        g.failed_wcount * physics::ipow<D>(g.failed_h), physics::ipow<D>(prm_.eta)));
+  }
+
+  [[noreturn]] void fail_value(std::int64_t i, const char* what) const {
+    throw PhysicsError(fmt::format("step {}: {} of {} is not finite or not positive (|a|={:.6g}, v_sig={:.6g})",
+                                   step_, what, describe(i), std::hypot(p_.a[0][i], p_.a[1][i], p_.a[2][i]),
+                                   p_.v_sig[i]));
+  }
+
+  [[noreturn]] void fail_capped(std::int64_t step) const {
+    throw PhysicsError(fmt::format(
+        "step {}: smoothing lengths keep outgrowing the cells (largest h {:.6g}); too few neighbours in the box?",
+        step, *std::max_element(p_.h.begin(), p_.h.end())));
+  }
+
+  HydroParams prm_;
+  Particles p_;
+  std::unique_ptr<CellGrid<D>> grid_;
+  std::unique_ptr<TaskGraph> graph_;
+  std::vector<BlockSlot> slots_;
+  int graph_builds_ = 0;
+  std::int64_t step_ = 0;
+  // inputs of the current fire, read by the node bodies
+  double dt_ = 0;
+  double h_cell_limit_ = 0;
+  bool entropy_from_u_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params) {
+  switch (params.dimension) {
+    case 1: return std::make_unique<Solver<1>>(std::move(particles), params);
+    case 2: return std::make_unique<Solver<2>>(std::move(particles), params);
+    case 3: return std::make_unique<Solver<3>>(std::move(particles), params);
+  }
+  throw std::invalid_argument(fmt::format("dimension {} is not 1, 2 or 3", params.dimension));
+}
+
+}  // namespace sphtask::tasks

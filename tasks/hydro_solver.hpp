@@ -1,0 +1,76 @@
+#pragma once
+// The hydro solver: particles, cell grid and task graph for one dimension (a template parameter
+// inside, chosen once from the IC), behind a dimension-free interface for the engine.
+// It decides when to re-sort particles into cells and when the grid (and so the graph) must
+// change; the engine decides the time step, outputs and everything about the run.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tasks/particles.hpp"
+#include "tasks/physics/hydro.hpp"
+#include "tasks/task_graph.hpp"
+
+namespace sphtask::tasks {
+
+// Numerical trouble at run time; the message names the step, the particle and the quantity.
+struct PhysicsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct HydroParams {
+  int dimension = 3;
+  std::array<double, 3> box{1, 1, 1};
+  double gamma = 5.0 / 3.0;
+  double eta = 1.2348;               // resolution_eta: h = eta (m / rho)^(1/D)
+  double h_tolerance = 1e-4;
+  int max_ghost_iterations = 30;
+  double h_max = std::numeric_limits<double>::infinity();
+  double cfl = 0.1;
+  double max_volume_change = 1.4;    // per step, as SWIFT's SPH:max_volume_change
+  physics::ViscosityParams viscosity;
+  int block_particles = 256;         // target particles per block (task granularity)
+  double cell_margin = 1.25;         // new cells are this much wider than the largest support
+};
+
+struct StepReport {
+  double dt_next = 0;                // Courant time step for the next step
+  std::int64_t dt_limiter_id = -1;   // particle that sets it
+  int ghost_iterations = 0;          // most density evaluations any particle needed
+  std::uint64_t ghost_recomputed = 0;
+  std::uint64_t h_capped = 0;        // particles held at the largest h the cells allow
+  bool sorted = false, regridded = false;
+  double h_max = 0;
+};
+
+struct GridInfo {
+  std::array<int, 3> cells{1, 1, 1}, blocks{1, 1, 1};
+  double cell_width = 0;
+  std::size_t pair_tasks = 0;
+  GraphCounts graph;
+  std::size_t graph_nodes = 0;
+  int graph_builds = 0;
+};
+
+class HydroSolver {
+ public:
+  virtual ~HydroSolver() = default;
+  // The first pass at dt = 0: rho^0, h^0, then A^0 from u (unless the IC gave entropies),
+  // a^0, Adot^0 and dt^0. Call once, before step().
+  virtual StepReport initialise(bool entropy_given) = 0;
+  // One kick-drift-kick step of length dt; `step` numbers it in diagnostics.
+  virtual StepReport step(double dt, std::int64_t step, bool record_timeline) = 0;
+
+  virtual const Particles& particles() const = 0;
+  virtual GridInfo grid_info() const = 0;
+  virtual const std::vector<TaskRecord>& timeline() const = 0;
+};
+
+// Particles need x, v, m, h, id, and u (or A when entropy_given) stored in A.
+std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params);
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,214 @@
+#pragma once
+// Neighbour loops over particle ranges: the density and force sums of a cell with itself or with
+// a neighbour cell, symmetric (both sides updated, each pair evaluated once) or one-sided, and the
+// density gather of a single particle over its stencil (the ghost's recomputation).
+// They only loop: every formula is in physics/hydro.hpp.
+//
+// Accumulation order is fixed: particle i's sums are loaded, extended in j order and stored, so a
+// symmetric loop gives the same bits as the two one-sided loops it replaces (tested).
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "tasks/particles.hpp"
+#include "tasks/physics/hydro.hpp"
+
+namespace sphtask::tasks {
+
+struct Range {
+  std::uint32_t begin, end;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Density
+
+template <int D> struct DensityView {
+  static constexpr int NC = physics::curl_components<D>;
+  std::array<const double*, D> x, v;
+  const double *m, *h;
+  double *rho, *rho_dh, *wcount, *wcount_dh, *div_v;
+  std::array<double*, NC> curl;
+
+  explicit DensityView(Particles& p)
+      : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), rho_dh(p.rho_dh.data()), wcount(p.wcount.data()),
+        wcount_dh(p.wcount_dh.data()), div_v(p.div_v.data()) {
+    for (int d = 0; d < D; ++d) {
+      x[d] = p.x[d].data();
+      v[d] = p.v_pred[d].data();
+    }
+    // 2D has only the z component of the curl
+    for (int k = 0; k < NC; ++k) curl[k] = p.curl_v[D == 2 ? 2 : k].data();
+  }
+
+  physics::DensitySums<D> load(std::uint32_t i) const {
+    physics::DensitySums<D> s{rho[i], rho_dh[i], wcount[i], wcount_dh[i], div_v[i], {}};
+    for (int k = 0; k < NC; ++k) s.curl_v[k] = curl[k][i];
+    return s;
+  }
+  void store(std::uint32_t i, const physics::DensitySums<D>& s) const {
+    rho[i] = s.rho;
+    rho_dh[i] = s.rho_dh;
+    wcount[i] = s.wcount;
+    wcount_dh[i] = s.wcount_dh;
+    div_v[i] = s.div_v;
+    for (int k = 0; k < NC; ++k) curl[k][i] = s.curl_v[k];
+  }
+  void clear(std::uint32_t i) const { store(i, {}); }
+};
+
+namespace detail {
+// r^-1 with r = 0 (two particles at one point) mapped to 0: the kernel gradient vanishes there.
+inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
+}  // namespace detail
+
+// Sums over the pairs (i in ci, j in cj) with x_j + shift; symmetric updates both sides. With
+// ci == cj and a zero shift this is the cell with itself (each unordered pair once).
+template <int D, bool Symmetric>
+void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell) {
+  using namespace physics;
+  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
+    Vec<D> xi, vi;
+    for (int d = 0; d < D; ++d) {
+      xi[d] = p.x[d][i] - shift[d];
+      vi[d] = p.v[d][i];
+    }
+    const double hi_inv = 1.0 / p.h[i];
+    const double Hi2 = g2 * p.h[i] * p.h[i];
+    const double mi = p.m[i];
+    DensitySums<D> si = p.load(i);
+    const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
+    for (std::uint32_t j = j0; j < cj.end; ++j) {
+      if (same_cell && j == i) continue;
+      Vec<D> dx;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - p.x[d][j];
+        r2 += dx[d] * dx[d];
+      }
+      const double hj = p.h[j];
+      const double Hj2 = g2 * hj * hj;
+      if (r2 >= Hi2 && (!Symmetric || r2 >= Hj2)) continue;
+      const double r = std::sqrt(r2);
+      const double r_inv = detail::safe_inverse(r);
+      Vec<D> dv;
+      for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
+      const double dvdx = dot<D>(dv, dx);
+      const auto curl = cross<D>(dv, dx);
+      if (r2 < Hi2) density_accumulate(si, p.m[j], density_term<D>(r, r_inv, hi_inv), dvdx, curl);
+      if (Symmetric && r2 < Hj2) {
+        DensitySums<D> sj = p.load(j);
+        density_accumulate(sj, mi, density_term<D>(r, r_inv, 1.0 / hj), dvdx, curl);
+        p.store(j, sj);
+      }
+    }
+    p.store(i, si);
+  }
+}
+
+// The density sums of particle i with smoothing length h over the given neighbour cells
+// (x_j + shift), without i itself: what end_density() expects.
+template <int D>
+physics::DensitySums<D> density_gather(const DensityView<D>& p, std::uint32_t i, double h,
+                                       const std::vector<std::pair<Range, std::array<double, D>>>& cells) {
+  using namespace physics;
+  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  const double h_inv = 1.0 / h;
+  const double H2 = g2 * h * h;
+  DensitySums<D> s{};
+  for (const auto& [range, shift] : cells) {
+    Vec<D> xi, vi;
+    for (int d = 0; d < D; ++d) {
+      xi[d] = p.x[d][i] - shift[d];
+      vi[d] = p.v[d][i];
+    }
+    const bool zero_shift = shift == std::array<double, D>{};
+    for (std::uint32_t j = range.begin; j < range.end; ++j) {
+      if (zero_shift && j == i) continue;
+      Vec<D> dx;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - p.x[d][j];
+        r2 += dx[d] * dx[d];
+      }
+      if (r2 >= H2) continue;
+      const double r = std::sqrt(r2);
+      Vec<D> dv;
+      for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
+      density_accumulate(s, p.m[j], density_term<D>(r, detail::safe_inverse(r), h_inv), dot<D>(dv, dx),
+                         cross<D>(dv, dx));
+    }
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Force
+
+template <int D> struct ForceView {
+  std::array<const double*, D> x, v;
+  const double *m, *h, *rho, *pterm, *c, *balsara;
+  std::array<double*, D> a;
+  double *Adot, *v_sig;
+
+  explicit ForceView(Particles& p)
+      : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), pterm(p.pterm.data()), c(p.c.data()),
+        balsara(p.balsara.data()), Adot(p.Adot.data()), v_sig(p.v_sig.data()) {
+    for (int d = 0; d < D; ++d) {
+      x[d] = p.x[d].data();
+      v[d] = p.v_pred[d].data();
+      a[d] = p.a[d].data();
+    }
+  }
+  physics::ForceSide side(std::uint32_t i) const { return {1.0 / h[i], rho[i], pterm[i], c[i], balsara[i]}; }
+};
+
+template <int D, bool Symmetric>
+void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell,
+                 const physics::ViscosityParams& visc) {
+  using namespace physics;
+  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
+    Vec<D> xi, vi, ai;
+    for (int d = 0; d < D; ++d) {
+      xi[d] = p.x[d][i] - shift[d];
+      vi[d] = p.v[d][i];
+      ai[d] = p.a[d][i];
+    }
+    const ForceSide si = p.side(i);
+    const double Hi2 = g2 * p.h[i] * p.h[i];
+    const double mi = p.m[i];
+    double adot_i = p.Adot[i], vsig_i = p.v_sig[i];
+    const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
+    for (std::uint32_t j = j0; j < cj.end; ++j) {
+      if (same_cell && j == i) continue;
+      Vec<D> dx;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - p.x[d][j];
+        r2 += dx[d] * dx[d];
+      }
+      const double Hj2 = g2 * p.h[j] * p.h[j];
+      if (r2 >= Hi2 && r2 >= Hj2) continue;
+      const double r = std::sqrt(r2);
+      Vec<D> dv;
+      for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
+      const ForceTerm t = force_term<D>(r, detail::safe_inverse(r), dot<D>(dv, dx), si, p.side(j), visc);
+      const double mj = p.m[j];
+      for (int d = 0; d < D; ++d) ai[d] -= mj * t.acc * dx[d];
+      adot_i += mj * t.adot;
+      vsig_i = std::max(vsig_i, t.v_sig);
+      if constexpr (Symmetric) {
+        for (int d = 0; d < D; ++d) p.a[d][j] += mi * t.acc * dx[d];
+        p.Adot[j] += mi * t.adot;
+        p.v_sig[j] = std::max(p.v_sig[j], t.v_sig);
+      }
+    }
+    for (int d = 0; d < D; ++d) p.a[d][i] = ai[d];
+    p.Adot[i] = adot_i;
+    p.v_sig[i] = vsig_i;
+  }
+}
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,215 @@
+#pragma once
+// Gadget-2 entropy SPH as pure functions on values (the contract of SWIFT's hydro_iact.h,
+// without its particle structs): the density sums, their end, one step of the smoothing-length
+// iteration, the force preparation, the pairwise force and its end.
+// References: Springel & Hernquist 2002 (SH02, MNRAS 333, 649), Springel 2005 (S05, MNRAS 364,
+// 1105), Balsara 1995, Monaghan 1997 (signal-velocity viscosity).
+// Conventions: dx = x_i - x_j, dv = v_i - v_j, r = |dx|; u = r / h; w_hat as in kernel.hpp.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "tasks/physics/eos.hpp"
+#include "tasks/physics/kernel.hpp"
+
+namespace sphtask::physics {
+
+template <int D> using Vec = std::array<double, D>;
+
+// Components of the velocity curl that can be non-zero: 3 in 3D, only z in 2D, none in 1D.
+template <int D> constexpr int curl_components = D == 3 ? 3 : (D == 2 ? 1 : 0);
+
+template <int D> constexpr std::array<double, curl_components<D>> cross(const Vec<D>& a, const Vec<D>& b) {
+  if constexpr (D == 3) return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  else if constexpr (D == 2) return {a[0] * b[1] - a[1] * b[0]};
+  else return {};
+}
+
+template <int D> constexpr double dot(const Vec<D>& a, const Vec<D>& b) {
+  double s = 0;
+  for (int k = 0; k < D; ++k) s += a[k] * b[k];
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Density (SH02 eq. 5; S05 eq. 5) with the h-derivatives needed for the grad-h term (SH02 eq. 8)
+// and the velocity divergence and curl for the Balsara switch. While neighbours are summed the
+// h^-D factors are left out; end_density() puts them in.
+
+template <int D> struct DensitySums {
+  double rho = 0;        // sum m_j w_hat(u_ij)                -> rho_i
+  double rho_dh = 0;     // -sum m_j (D w_hat + u w_hat')      -> d rho_i / d h_i
+  double wcount = 0;     // sum w_hat(u_ij)                    -> neighbour-number density
+  double wcount_dh = 0;  // -sum (D w_hat + u w_hat')          -> its h-derivative
+  double div_v = 0;      // -sum m_j w_hat'/r dv.dx            -> div v
+  std::array<double, curl_components<D>> curl_v{};  // sum m_j w_hat'/r dv x dx -> curl v
+};
+
+// What neighbour j contributes to i's sums, from i's smoothing length.
+struct DensityTerm {
+  double w;         // w_hat(u)
+  double w_dh;      // -(D w_hat + u w_hat')
+  double dw_r;      // w_hat'(u) / r
+};
+
+template <int D> inline DensityTerm density_term(double r, double r_inv, double h_inv) {
+  const double u = r * h_inv;
+  const KernelValue k = kernel<D>(u);
+  return {k.w, -(D * k.w + u * k.dw_du), k.dw_du * r_inv};
+}
+
+// Adds a neighbour of mass m_j with kernel term t to the sums. dvdx = dv.dx and
+// curl = dv x dx are the same for both particles of a pair (both factors flip sign).
+template <int D>
+inline void density_accumulate(DensitySums<D>& s, double m_j, const DensityTerm& t, double dvdx,
+                               const std::array<double, curl_components<D>>& curl) {
+  s.rho += m_j * t.w;
+  s.rho_dh += m_j * t.w_dh;
+  s.wcount += t.w;
+  s.wcount_dh += t.w_dh;
+  const double f = m_j * t.dw_r;
+  s.div_v -= f * dvdx;
+  for (int k = 0; k < curl_components<D>; ++k) s.curl_v[k] += f * curl[k];
+}
+
+// Adds the particle's own contribution and the missing powers of h (SWIFT's hydro_end_density).
+template <int D> inline DensitySums<D> end_density(DensitySums<D> s, double m, double h) {
+  const double h_inv = 1.0 / h;
+  const double h_inv_d = ipow<D>(h_inv);
+  const double h_inv_d1 = h_inv_d * h_inv;
+  s.rho = (s.rho + m * kernel_root<D>)*h_inv_d;
+  s.rho_dh = (s.rho_dh - D * m * kernel_root<D>)*h_inv_d1;
+  s.wcount = (s.wcount + kernel_root<D>)*h_inv_d;
+  s.wcount_dh = (s.wcount_dh - D * kernel_root<D>)*h_inv_d1;
+  const double f = h_inv_d1 / s.rho;
+  s.div_v *= f;
+  for (auto& c : s.curl_v) c *= f;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Smoothing length: h_i solves  h_i^D * wcount_i(h_i) = eta^D  (a fixed neighbour number,
+// SWIFT's form of SH02 eq. 6). Newton-Raphson inside a bisection bracket, each step clamped to
+// [h/2, 2h] and to [h_min, h_max].
+
+struct HBracket {
+  double left = 0;
+  double right = std::numeric_limits<double>::infinity();
+};
+
+struct HStep {
+  double h;            // the next smoothing length to try (== the current one if converged)
+  bool converged;      // |h_new - h| <= tol h: keep h and its sums
+  bool at_limit;       // converged only because h is pinned at h_max (too few neighbours)
+};
+
+template <int D>
+inline HStep h_iteration_step(const DensitySums<D>& s, double h, HBracket& bracket, double eta,
+                              double tol, double h_max) {
+  const double h_d = ipow<D>(h);
+  const double n_sum = s.wcount * h_d;
+  const double n_target = ipow<D>(eta);
+  const double f = n_sum - n_target;
+  const double f_prime = s.wcount_dh * h_d + D * s.wcount * h_d / h;
+
+  if (n_sum < n_target) bracket.left = std::max(bracket.left, h);
+  else if (n_sum > n_target) bracket.right = std::min(bracket.right, h);
+
+  if (h >= h_max && f < 0) return {h_max, true, true};
+
+  // Newton step. f' = -(1/h) sum u w_hat'(u) >= 0; with no neighbours it is zero (up to
+  // round-off of either sign) and carries no information: double h.
+  double h_new = f_prime > 0 ? h - f / f_prime : (f < 0 ? 2 * h : 0.5 * h);
+  h_new = std::clamp(h_new, 0.5 * h, 2.0 * h);
+  h_new = std::clamp(h_new, bracket.left, bracket.right);
+  h_new = std::min(h_new, h_max);
+
+  if (std::fabs(h_new - h) <= tol * h) return {h, true, false};
+  // Stuck on a bracket end twice in a row: bisect the bracket in volume.
+  if ((h_new == bracket.left && h == bracket.left) || (h_new == bracket.right && h == bracket.right))
+    h_new = std::pow(0.5 * (ipow<D>(bracket.left) + ipow<D>(bracket.right)), 1.0 / D);
+  return {h_new, false, false};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Force preparation (in the ghost, SWIFT's hydro_prepare_force).
+
+struct ForceInputs {
+  double pterm;    // f_i P_i / rho_i^2 with the grad-h factor f_i (SH02 eq. 8)
+  double c;        // sound speed
+  double balsara;  // Balsara (1995) switch B_i
+};
+
+template <int D>
+inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, double gamma) {
+  const double rho = s.rho;
+  const double P = pressure_from_entropy(A, rho, gamma);
+  const double c = sound_speed(P, rho, gamma);
+  // Gadget-2's guard (density.c): where the h-derivative term approaches -1 the grad-h factor
+  // would blow up (irregular particle sets, mostly in 1D); fall back to f = 1 there.
+  const double dlogrho_dlogh = h * s.rho_dh / (D * rho);
+  const double f = dlogrho_dlogh > -0.9 ? 1.0 / (1.0 + dlogrho_dlogh) : 1.0;
+  double curl2 = 0;
+  for (double w : s.curl_v) curl2 += w * w;
+  const double abs_div = std::fabs(s.div_v);
+  const double balsara = abs_div / (abs_div + std::sqrt(curl2) + 1e-4 * c / h);
+  return {f * P / (rho * rho), c, balsara};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The pairwise force: pressure with grad-h terms (SH02 eq. 7; S05 eq. 7) plus the
+// signal-velocity artificial viscosity (Monaghan 1997; S05 eqs. 9-10) with the mean of the two
+// Balsara factors, and the viscous entropy production (S05 eq. 11).
+
+struct ForceSide {
+  double h_inv, rho, pterm, c, balsara;
+};
+
+struct ForceTerm {
+  double acc;   // a_i -= m_j acc dx,  a_j += m_i acc dx
+  double adot;  // Adot_i += m_j adot, Adot_j += m_i adot (before end_force's factor)
+  double v_sig; // signal velocity of the pair
+};
+
+struct ViscosityParams {
+  double alpha = 0.8;
+  double beta = 3.0;
+};
+
+template <int D>
+inline ForceTerm force_term(double r, double r_inv, double dvdx, const ForceSide& i, const ForceSide& j,
+                            const ViscosityParams& visc) {
+  const double hi_inv_d1 = ipow<D + 1>(i.h_inv);
+  const double hj_inv_d1 = ipow<D + 1>(j.h_inv);
+  const double wi_dr = hi_inv_d1 * kernel<D>(r * i.h_inv).dw_du;
+  const double wj_dr = hj_inv_d1 * kernel<D>(r * j.h_inv).dw_du;
+
+  const double mu = std::min(dvdx, 0.0) * r_inv;  // <= 0 for approaching particles
+  const double v_sig = i.c + j.c - visc.beta * mu;
+  const double rho_ij = 0.5 * (i.rho + j.rho);
+  const double Pi = -0.25 * visc.alpha * v_sig * mu * (i.balsara + j.balsara) / rho_ij;
+
+  const double visc_term = 0.5 * Pi * (wi_dr + wj_dr) * r_inv;
+  const double sph_term = (i.pterm * wi_dr + j.pterm * wj_dr) * r_inv;
+  return {visc_term + sph_term, visc_term * dvdx, v_sig};
+}
+
+// dA_i/dt = (gamma-1) / (2 rho_i^(gamma-1)) * sum_j m_j Pi_ij v_ij . grad W_bar (S05 eq. 11).
+inline double end_force_entropy_rate(double adot_sum, double rho, double gamma) {
+  return 0.5 * (gamma - 1.0) * adot_sum / std::pow(rho, gamma - 1.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time step: the signal-velocity Courant condition in SWIFT's form (S05 eq. 16 with H = gamma_K h)
+// and SWIFT's limit on the change of the kernel volume per step, from dh/dt = h div v / D.
+
+template <int D>
+inline double timestep(double h, double v_sig, double div_v, double cfl, double max_volume_change) {
+  const double dt_cfl = 2.0 * kernel_gamma<D> * cfl * h / v_sig;
+  const double dt_volume = div_v != 0 ? std::fabs(std::log(max_volume_change) / div_v)
+                                      : std::numeric_limits<double>::infinity();
+  return std::min(dt_cfl, dt_volume);
+}
+
+}  // namespace sphtask::physics

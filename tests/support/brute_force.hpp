@@ -1,0 +1,75 @@
+#pragma once
+// The obvious O(N^2) references: every particle against every other and every periodic image.
+#include <array>
+#include <vector>
+
+#include "tasks/particles.hpp"
+#include "tasks/physics/hydro.hpp"
+
+namespace sphtask::test {
+
+// Calls f(i, j, dx) for every i, j and image of j within the largest support of the pair.
+template <int D, class F>
+void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>& box, F&& f) {
+  using namespace physics;
+  const std::size_t n = p.size();
+  constexpr int images = D == 1 ? 3 : D == 2 ? 9 : 27;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      for (int k = 0; k < images; ++k) {
+        Vec<D> dx;
+        int r = k;
+        bool self = i == j;
+        for (int d = 0; d < D; ++d) {
+          const int o = r % 3 - 1;
+          r /= 3;
+          if (o != 0) self = false;
+          dx[d] = p.x[d][i] - (p.x[d][j] + o * box[d]);
+        }
+        if (self) continue;
+        const double r2 = dot<D>(dx, dx);
+        const double H = kernel_gamma<D> * std::max(p.h[i], p.h[j]);
+        if (r2 < H * H) f(i, j, dx, r2);
+      }
+}
+
+template <int D>
+std::vector<physics::DensitySums<D>> density_brute(const tasks::Particles& p, const std::array<double, 3>& box) {
+  using namespace physics;
+  std::vector<DensitySums<D>> s(p.size());
+  for_each_pair_brute<D>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
+    const double H = kernel_gamma<D> * p.h[i];
+    if (r2 >= H * H) return;
+    Vec<D> dv;
+    for (int d = 0; d < D; ++d) dv[d] = p.v_pred[d][i] - p.v_pred[d][j];
+    const double r = std::sqrt(r2);
+    density_accumulate(s[i], p.m[j], density_term<D>(r, r > 0 ? 1 / r : 0, 1 / p.h[i]), dot<D>(dv, dx),
+                       cross<D>(dv, dx));
+  });
+  return s;
+}
+
+struct ForceSums {
+  std::array<double, 3> a{};
+  double adot = 0, v_sig = 0;
+};
+
+template <int D>
+std::vector<ForceSums> force_brute(const tasks::Particles& p, const std::array<double, 3>& box,
+                                   const physics::ViscosityParams& visc) {
+  using namespace physics;
+  std::vector<ForceSums> s(p.size());
+  auto side = [&](std::size_t i) { return ForceSide{1 / p.h[i], p.rho[i], p.pterm[i], p.c[i], p.balsara[i]}; };
+  for_each_pair_brute<D>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
+    Vec<D> dv;
+    for (int d = 0; d < D; ++d) dv[d] = p.v_pred[d][i] - p.v_pred[d][j];
+    const double r = std::sqrt(r2);
+    const ForceTerm t = force_term<D>(r, r > 0 ? 1 / r : 0, dot<D>(dv, dx), side(i), side(j), visc);
+    for (int d = 0; d < D; ++d) s[i].a[d] -= p.m[j] * t.acc * dx[d];
+    s[i].adot += p.m[j] * t.adot;
+    s[i].v_sig = std::max(s[i].v_sig, t.v_sig);
+  });
+  return s;
+}
+
+}  // namespace sphtask::test

@@ -1,0 +1,64 @@
+#pragma once
+// Test particles: random or lattice positions in a periodic box, with the fields the density
+// and force loops read.
+#include <array>
+#include <cmath>
+#include <random>
+
+#include "tasks/particles.hpp"
+#include "tasks/physics/kernel.hpp"
+
+namespace sphtask::test {
+
+// n particles uniform in the box (one in 17 within 1e-3 of a face), masses and
+// velocities random, h about eta times the mean spacing, force inputs random but physical.
+template <int D>
+tasks::Particles random_particles(std::size_t n, const std::array<double, 3>& box, unsigned seed, double h_spread = 0.3) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  tasks::Particles p;
+  p.resize(n);
+  double volume = 1;
+  for (int d = 0; d < D; ++d) volume *= box[d];
+  const double spacing = std::pow(volume / static_cast<double>(n), 1.0 / D);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      double x = uni(rng) * box[d];
+      if (i % 17 == 0) x = box[d] * ((i % 2) ? 1e-3 * uni(rng) : 1 - 1e-3 * uni(rng));  // at the faces
+      p.x[d][i] = x;
+      p.v[d][i] = p.v_pred[d][i] = uni(rng) - 0.5;
+    }
+    p.m[i] = 0.5 + uni(rng);
+    p.h[i] = 1.2348 * spacing * (1 + h_spread * (uni(rng) - 0.5));
+    p.A[i] = p.A_pred[i] = 1 + uni(rng);
+    p.rho[i] = 0.5 + uni(rng);
+    p.pterm[i] = 0.1 + uni(rng);
+    p.c[i] = 1 + uni(rng);
+    p.balsara[i] = uni(rng);
+    p.id[i] = static_cast<std::int64_t>(i + 1);
+  }
+  return p;
+}
+
+// A cubic (square, linear) lattice of n_side^D particles of mass 1 at cell centres of a box.
+template <int D> tasks::Particles lattice(int n_side, double box_side, double h_factor = 1.0) {
+  tasks::Particles p;
+  std::size_t n = 1;
+  for (int d = 0; d < D; ++d) n *= n_side;
+  p.resize(n);
+  const double dx = box_side / n_side;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t r = i;
+    for (int d = 0; d < D; ++d) {
+      p.x[d][i] = (static_cast<double>(r % n_side) + 0.5) * dx;
+      r /= n_side;
+    }
+    p.m[i] = 1;
+    p.h[i] = 1.2348 * dx * h_factor;
+    p.A[i] = p.A_pred[i] = 1;
+    p.id[i] = static_cast<std::int64_t>(i + 1);
+  }
+  return p;
+}
+
+}  // namespace sphtask::test

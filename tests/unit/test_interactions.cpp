@@ -1,0 +1,152 @@
+// The neighbour loops: a symmetric pair equals its two one-sided halves bit for bit, and the
+// cell-grid pair tasks sum exactly the pairs the O(N^2) reference finds (testSymmetry /
+// test27cells in SWIFT's test suite, SPH-EXA's brute-force neighbour check).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "../support/brute_force.hpp"
+#include "../support/random_particles.hpp"
+#include "tasks/cell_grid.hpp"
+#include "tasks/interactions.hpp"
+
+using namespace sphtask;
+using tasks::Range;
+
+namespace {
+
+template <int D> void clear_outputs(tasks::Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    tasks::DensityView<D>(p).clear(i);
+    for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
+    p.Adot[i] = p.v_sig[i] = 0;
+  }
+}
+
+// Equal to round-off: |a - b| <= 1e-11 (scale + max(|a|, |b|)); zeros compare equal.
+bool close(double a, double b, double scale = 0) {
+  return std::fabs(a - b) <= 1e-11 * (scale + std::max(std::fabs(a), std::fabs(b)));
+}
+
+// All output fields of two stores are identical bit for bit.
+void require_same_outputs(const tasks::Particles& a, const tasks::Particles& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    REQUIRE(a.rho[i] == b.rho[i]);
+    REQUIRE(a.rho_dh[i] == b.rho_dh[i]);
+    REQUIRE(a.wcount[i] == b.wcount[i]);
+    REQUIRE(a.wcount_dh[i] == b.wcount_dh[i]);
+    REQUIRE(a.div_v[i] == b.div_v[i]);
+    for (int d = 0; d < 3; ++d) {
+      REQUIRE(a.curl_v[d][i] == b.curl_v[d][i]);
+      REQUIRE(a.a[d][i] == b.a[d][i]);
+    }
+    REQUIRE(a.Adot[i] == b.Adot[i]);
+    REQUIRE(a.v_sig[i] == b.v_sig[i]);
+  }
+}
+
+template <int D> void symmetric_equals_two_one_sided() {
+  // Two cells' worth of particles in a small box so that most pairs interact.
+  tasks::Particles sym = test::random_particles<D>(120, {1, 1, 1}, 7, 0.8);
+  for (std::size_t i = 0; i < sym.size(); ++i) sym.h[i] *= 1.5;
+  clear_outputs<D>(sym);
+  tasks::Particles one = sym;
+  const Range ci{0, 70}, cj{70, 120};
+  const std::array<double, D> zero{};
+  const physics::ViscosityParams visc{0.8, 3.0};
+
+  // Pair of cells.
+  tasks::density_cells<D, true>(tasks::DensityView<D>(sym), ci, cj, zero, false);
+  tasks::density_cells<D, false>(tasks::DensityView<D>(one), ci, cj, zero, false);
+  tasks::density_cells<D, false>(tasks::DensityView<D>(one), cj, ci, zero, false);
+  tasks::force_cells<D, true>(tasks::ForceView<D>(sym), ci, cj, zero, false, visc);
+  tasks::force_cells<D, false>(tasks::ForceView<D>(one), ci, cj, zero, false, visc);
+  tasks::force_cells<D, false>(tasks::ForceView<D>(one), cj, ci, zero, false, visc);
+  require_same_outputs(sym, one);
+
+  // A cell with itself, on top of the pair sums.
+  tasks::density_cells<D, true>(tasks::DensityView<D>(sym), ci, ci, zero, true);
+  tasks::density_cells<D, false>(tasks::DensityView<D>(one), ci, ci, zero, true);
+  tasks::force_cells<D, true>(tasks::ForceView<D>(sym), ci, ci, zero, true, visc);
+  tasks::force_cells<D, false>(tasks::ForceView<D>(one), ci, ci, zero, true, visc);
+  require_same_outputs(sym, one);
+
+  // Not a vacuous comparison: most particles have neighbours.
+  std::size_t with_neighbours = 0;
+  for (std::size_t i = 0; i < sym.size(); ++i) with_neighbours += sym.wcount[i] > 0;
+  CHECK(with_neighbours > sym.size() * 9 / 10);
+}
+
+// Runs every pair task of the grid in chain order, like one fire of the graph's density and force
+// phases, and compares with the brute-force sums.
+template <int D> void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed) {
+  tasks::Particles p = test::random_particles<D>(n, box, seed);
+  clear_outputs<D>(p);
+  const double h_max = *std::max_element(p.h.begin(), p.h.end());
+  tasks::CellGrid<D> grid(box, physics::kernel_gamma<D> * h_max, n, 64);
+  grid.sort(p);
+  const physics::ViscosityParams visc{0.8, 3.0};
+  // The force reads rho, which the density phase writes: one phase after the other, as in a step.
+  for (int phase = 0; phase < 2; ++phase)
+    for (const auto& task : grid.pair_tasks())
+      for (const auto& cp : task.pairs) {
+        const Range ri{grid.cell_begin(cp.ci), grid.cell_end(cp.ci)}, rj{grid.cell_begin(cp.cj), grid.cell_end(cp.cj)};
+        if (phase == 0) tasks::density_cells<D, true>(tasks::DensityView<D>(p), ri, rj, cp.shift, cp.is_self());
+        else tasks::force_cells<D, true>(tasks::ForceView<D>(p), ri, rj, cp.shift, cp.is_self(), visc);
+      }
+  const auto rho = test::density_brute<D>(p, box);
+  const auto force = test::force_brute<D>(p, box, visc);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    REQUIRE(close(p.rho[i], rho[i].rho));
+    REQUIRE(close(p.wcount[i], rho[i].wcount));
+    REQUIRE(close(p.wcount_dh[i], rho[i].wcount_dh, D * rho[i].wcount));
+    REQUIRE(close(p.rho_dh[i], rho[i].rho_dh, D * rho[i].rho));  // terms of both signs
+    REQUIRE(close(p.div_v[i], rho[i].div_v, rho[i].rho));
+    for (int k = 0; k < physics::curl_components<D>; ++k)
+      REQUIRE(close(p.curl_v[D == 2 ? 2 : k][i], rho[i].curl_v[k], rho[i].rho));
+    double a_scale = 0;
+    for (int d = 0; d < D; ++d) a_scale = std::max(a_scale, std::fabs(force[i].a[d]));
+    for (int d = 0; d < D; ++d) REQUIRE(close(p.a[d][i], force[i].a[d], a_scale));
+    REQUIRE(close(p.Adot[i], force[i].adot));
+    REQUIRE(close(p.v_sig[i], force[i].v_sig));
+    pairs += p.wcount[i] > 0;
+  }
+  CHECK(pairs > n / 2);
+}
+
+}  // namespace
+
+TEST_CASE("a symmetric interaction equals two one-sided ones, bit for bit") {
+  symmetric_equals_two_one_sided<1>();
+  symmetric_equals_two_one_sided<2>();
+  symmetric_equals_two_one_sided<3>();
+}
+
+TEST_CASE("cell-grid pair tasks equal the O(N^2) sums, periodic, particles on the faces") {
+  SUBCASE("1D") { grid_equals_brute_force<1>(400, {1, 1, 1}, 1); }
+  SUBCASE("2D") { grid_equals_brute_force<2>(1500, {1, 0.6, 1}, 2); }
+  SUBCASE("3D, non-cubic box with 2 cells across one side") { grid_equals_brute_force<3>(3000, {1, 0.7, 0.4}, 3); }
+  SUBCASE("3D, a single cell across one side") { grid_equals_brute_force<3>(2000, {1, 1, 0.2}, 4); }
+}
+
+TEST_CASE("the pair list covers every neighbouring cell pair once and tasks touch at most 2^D blocks") {
+  const std::array<double, 3> box{1, 1, 1};
+  tasks::CellGrid<3> grid(box, 0.1, 20000, 200);
+  const int cells = grid.num_cells();
+  std::size_t pairs = 0, self = 0;
+  for (const auto& t : grid.pair_tasks()) {
+    CHECK(t.touched.size() <= 8);
+    for (const auto& cp : t.pairs) {
+      ++pairs;
+      self += cp.is_self();
+    }
+  }
+  CHECK(self == static_cast<std::size_t>(cells));
+  CHECK(pairs == static_cast<std::size_t>(cells) * 14);
+  // every block is touched by at most 2^D tasks (the chain length)
+  std::vector<int> touched(grid.num_blocks(), 0);
+  for (const auto& t : grid.pair_tasks())
+    for (int b : t.touched) ++touched[b];
+  CHECK(*std::max_element(touched.begin(), touched.end()) <= 8);
+}

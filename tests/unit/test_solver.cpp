@@ -1,0 +1,119 @@
+// The solver's first pass through the task graph: lattice densities, the h iteration's target,
+// and density and force equal to the O(N^2) reference at the converged h.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "../support/brute_force.hpp"
+#include "../support/random_particles.hpp"
+#include "tasks/hydro_solver.hpp"
+
+using namespace sphtask;
+
+namespace {
+
+template <int D> tasks::HydroParams params(double box_side) {
+  tasks::HydroParams p;
+  p.dimension = D;
+  p.box = {box_side, box_side, box_side};
+  p.block_particles = 64;  // several blocks even for small tests
+  return p;
+}
+
+// The density of a lattice particle from the kernel summed over lattice offsets directly, with
+// no cells and no tasks: the exact SPH answer for that h.
+template <int D> double lattice_kernel_sum(double h, double dx) {
+  const int reach = static_cast<int>(physics::kernel_gamma<D> * h / dx) + 1;
+  const int width = 2 * reach + 1;
+  double sum = 0;
+  for (int k = 0; k < static_cast<int>(std::pow(width, D)); ++k) {
+    double r2 = 0;
+    for (int d = 0, q = k; d < D; ++d, q /= width) r2 += std::pow((q % width - reach) * dx, 2);
+    sum += physics::kernel<D>(std::sqrt(r2) / h).w / physics::ipow<D>(h);
+  }
+  return sum;
+}
+
+// Returns the largest |rho / rho_lattice - 1|, after checking rho against the direct kernel sum.
+template <int D> double lattice_density(int n_side, double eta) {
+  tasks::Particles p = test::lattice<D>(n_side, 1.0, 1.3);  // start from a poor guess of h
+  tasks::HydroParams prm = params<D>(1.0);
+  prm.eta = eta;
+  auto solver = tasks::make_hydro_solver(std::move(p), prm);
+  solver->initialise(false);
+  const tasks::Particles& q = solver->particles();
+  const double rho_lattice = std::pow(n_side, D);  // unit masses in a unit box
+  double worst = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    REQUIRE(q.rho[i] == doctest::Approx(lattice_kernel_sum<D>(q.h[i], 1.0 / n_side)).epsilon(1e-12));
+    worst = std::max(worst, std::fabs(q.rho[i] / rho_lattice - 1));
+  }
+  return worst;
+}
+
+// Newton's step |f / f'| at the converged h, with the sums recomputed by brute force.
+template <int D> void h_reaches_target() {
+  const std::array<double, 3> box{1, 1, 1};
+  tasks::Particles p = test::random_particles<D>(D == 3 ? 3000 : 800, box, 11, 1.0);
+  tasks::HydroParams prm = params<D>(1.0);
+  auto solver = tasks::make_hydro_solver(std::move(p), prm);
+  const tasks::StepReport rep = solver->initialise(false);
+  CHECK(rep.ghost_recomputed > 0);  // the iteration really iterated
+  const tasks::Particles& q = solver->particles();
+  const auto sums = test::density_brute<D>(q, box);
+  double worst = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto s = physics::end_density<D>(sums[i], q.m[i], q.h[i]);
+    const double hd = physics::ipow<D>(q.h[i]);
+    const double f = s.wcount * hd - physics::ipow<D>(prm.eta);
+    const double fp = s.wcount_dh * hd + D * s.wcount * hd / q.h[i];
+    worst = std::max(worst, std::fabs(f / fp) / q.h[i]);
+  }
+  INFO("D=", D, " largest remaining Newton step / h ", worst);
+  CHECK(worst <= prm.h_tolerance);
+}
+
+template <int D> void graph_equals_brute_force() {
+  const std::array<double, 3> box{1, 1, 1};
+  tasks::Particles p = test::random_particles<D>(D == 3 ? 4000 : 1000, box, 5);
+  tasks::HydroParams prm = params<D>(1.0);
+  auto solver = tasks::make_hydro_solver(std::move(p), prm);
+  solver->initialise(false);
+  const tasks::Particles& q = solver->particles();
+  const auto sums = test::density_brute<D>(q, box);
+  const auto force = test::force_brute<D>(q, box, prm.viscosity);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto s = physics::end_density<D>(sums[i], q.m[i], q.h[i]);
+    REQUIRE(q.rho[i] == doctest::Approx(s.rho).epsilon(1e-11));
+    double scale = 0;
+    for (int d = 0; d < D; ++d) scale = std::max(scale, std::fabs(force[i].a[d]));
+    for (int d = 0; d < D; ++d) REQUIRE(std::fabs(q.a[d][i] - force[i].a[d]) <= 1e-10 * scale);
+    REQUIRE(q.v_sig[i] == doctest::Approx(std::max(force[i].v_sig, q.c[i])).epsilon(1e-12));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the density of a uniform lattice: the exact kernel sum, and the lattice density to 1e-3") {
+  // With ~60 neighbours (eta 1.33) the cubic spline's lattice sum is within 1.5e-4 of the lattice
+  // density in 1D, 2D and 3D.
+  CHECK(lattice_density<1>(64, 1.2348) < 1e-3);
+  CHECK(lattice_density<2>(32, 1.33) < 1e-3);
+  CHECK(lattice_density<3>(16, 1.33) < 1e-3);
+  // At the default 48 neighbours the exact lattice sum itself is off by 0.19% (2D) and 0.40% (3D):
+  // a property of the cubic spline on a cubic lattice, which the engine reproduces exactly.
+  CHECK(lattice_density<2>(32, 1.2348) == doctest::Approx(0.00186).epsilon(0.01));
+  CHECK(lattice_density<3>(16, 1.2348) == doctest::Approx(0.00402).epsilon(0.01));
+}
+
+TEST_CASE("the h iteration reaches the target neighbour number to its tolerance") {
+  h_reaches_target<1>();
+  h_reaches_target<2>();
+  h_reaches_target<3>();
+}
+
+TEST_CASE("density and force from the task graph equal the O(N^2) sums at the converged h") {
+  graph_equals_brute_force<1>();
+  graph_equals_brute_force<2>();
+  graph_equals_brute_force<3>();
+}
