@@ -1,7 +1,5 @@
 #include "tasks/particles.hpp"
 
-#include <tbb/parallel_for_each.h>
-
 namespace sphtask::tasks {
 
 void Particles::resize(std::size_t n) {
@@ -20,17 +18,13 @@ template <class T> void gather(std::vector<T>& col, std::span<const std::uint32_
 }  // namespace
 
 void Particles::permute(std::span<const std::uint32_t> order) {
-  std::vector<Column*> columns;
+  // Serial: a few ms per 10^5 particles, only on the steps that re-sort.
+  Column scratch;
   for_each_field([&](const FieldInfo&, std::span<Column* const> cols) {
-    for (Column* c : cols) columns.push_back(c);
+    for (Column* c : cols) gather(*c, order, scratch);
   });
-  // Columns are independent: permute them in parallel, one scratch buffer per task.
-  tbb::parallel_for_each(columns.begin(), columns.end(), [&](Column* c) {
-    Column scratch;
-    gather(*c, order, scratch);
-  });
-  std::vector<std::int64_t> scratch;
-  gather(id, order, scratch);
+  std::vector<std::int64_t> id_scratch;
+  gather(id, order, id_scratch);
 }
 
 std::size_t Particles::bytes() const {

@@ -30,14 +30,21 @@ struct Options {
   sphtask::Config config;
 };
 
+// CLI11's NonNegativeNumber prints its upper bound (DBL_MAX) in full; this says what is meant.
+const CLI::Validator non_negative(
+    [](std::string& value) {
+      return !value.empty() && value[0] != '-' ? std::string() : "must be >= 0, not " + value;
+    },
+    ">= 0");
+
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("-i,--ic", o.ic, "initial conditions (SWIFT/Gadget HDF5); none: the built-in 3D Sod tube")
-      ->check(CLI::ExistingFile);
-  app.add_option("-t,--threads", o.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  // A missing or unreadable IC is reported by the reader, like every other bad file.
+  app.add_option("-i,--ic", o.ic, "initial conditions (SWIFT/Gadget HDF5); none: the built-in 3D Sod tube");
+  app.add_option("-t,--threads", o.threads, "worker threads (0: all cores)")->check(non_negative);
   app.add_option("--t-end", o.t_end, "end time (default for the built-in scene: 0.1)");
-  app.add_option("--steps", o.steps, "maximum number of steps")->check(CLI::NonNegativeNumber);
+  app.add_option("--steps", o.steps, "maximum number of steps")->check(non_negative);
   app.add_option("--snapshot-dt", o.snapshot_dt, "time between snapshots (0: first and last only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative);
   app.add_option("--snapshot-times", o.snapshot_times, "explicit output times")->delimiter(',');
   app.add_option("-o,--output", o.output_dir, "output directory")->capture_default_str();
   app.add_option("--cfl", o.config.CFL_condition, "Courant factor")->capture_default_str();

@@ -1,1 +1,20 @@
-# tests/cli
+# tests/cli: the sphtask command line, end to end (Python scripts run with the system /usr/bin/python3,
+# which has numpy, h5py, scipy and yt). Each takes the sphtask binary as its first argument; exit 77
+# means skipped (e.g. the shared SWIFT data is absent). Run them with `ctest -L cli`.
+set(SPHTASK_CLI_PYTHON /usr/bin/python3)
+
+# sphtask_cli_test(<name> <script> [args...])
+function(sphtask_cli_test name script)
+  add_test(NAME ${name}
+           COMMAND ${SPHTASK_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:sphtask> ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 120)
+endfunction()
+
+# Bad ICs and options: exit 2, one "sphtask: error:" line naming file, dataset and particle, no output.
+sphtask_cli_test(cli_bad_input bad_input.py)
+# The built-in Sod tube's snapshots: SWIFT datasets, units, Description, Time, no *.tmp; yt reads them.
+sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
+# t = 0 densities, smoothing lengths, pressures, energies vs SWIFT's snapshot of the same IC (1e-4).
+sphtask_cli_test(cli_swift_t0 swift_t0.py ${SPHTASK_SHARED_DATA})
+# Sod at t = 0.1, 1D and 3D, two resolutions each: L1 bounds and convergence.
+sphtask_cli_test(cli_sod_convergence sod_convergence.py)

@@ -1,1 +1,2 @@
-# tests/physics
+sphtask_test(test_conservation SOURCES test_conservation.cpp LIBS sphtask::engine)
+sphtask_test(test_determinism SOURCES test_determinism.cpp LIBS sphtask::engine sphtask_io)

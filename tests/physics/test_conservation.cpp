@@ -1,0 +1,52 @@
+// Conservation through the whole engine: momentum to round-off with pairwise-antisymmetric forces,
+// and total energy of a smooth adiabatic flow with global time steps.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "scenes.hpp"
+
+using namespace sphtask;
+
+namespace {
+double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+}  // namespace
+
+TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-12 over 50 steps") {
+  Config c;
+  c.threads = 2;
+  c.block_particles = 64;
+  Engine e = Engine::from_arrays(test::periodic_box(12, 0.5, false, 0.3), c);
+  const Totals before = e.totals();
+  double worst = 0;
+  for (int s = 0; s < 50; ++s) {
+    e.step();
+    const Totals t = e.totals();
+    std::array<double, 3> dp{};
+    for (int d = 0; d < 3; ++d) dp[d] = t.momentum[d] - before.momentum[d];
+    worst = std::max(worst, norm(dp) / t.momentum_scale);
+  }
+  MESSAGE("largest |P(t) - P(0)| / sum m|v| = ", worst, " over 50 steps to t = ", e.time());
+  CHECK(worst < 1e-12);
+  CHECK(e.totals().thermal > before.thermal);  // the random flow shocks and heats: forces were not zero
+}
+
+TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 100 steps") {
+  Config c;
+  c.threads = 2;
+  c.block_particles = 64;
+  Engine e = Engine::from_arrays(test::periodic_box(12, 0.1, true, 0.0), c);
+  auto energy = [&] {
+    const Totals t = e.totals();
+    return t.kinetic + t.thermal;
+  };
+  const double e0 = energy(), kinetic0 = e.totals().kinetic;
+  double worst = 0;
+  for (int s = 0; s < 100; ++s) {
+    e.step();
+    worst = std::max(worst, std::fabs(energy() / e0 - 1));
+  }
+  MESSAGE("largest |E(t)/E(0) - 1| = ", worst, " over 100 steps to t = ", e.time());
+  CHECK(worst < 1e-4);
+  CHECK(std::fabs(e.totals().kinetic / kinetic0 - 1) > 1e-6);  // the flow did evolve
+}

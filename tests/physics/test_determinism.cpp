@@ -1,0 +1,56 @@
+// The headline property of chained symmetric tasks: the same bits for any number of threads.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "io/ic_reader.hpp"
+#include "scenes.hpp"
+
+using namespace sphtask;
+
+namespace {
+
+struct Run {
+  std::string snapshot;
+  int threads_seen = 0;
+};
+
+Run run(int threads, const std::filesystem::path& dir) {
+  Config c;
+  c.threads = threads;
+  c.block_particles = 48;  // many small tasks: plenty of interleaving between threads
+  Engine e = Engine::from_arrays(test::periodic_box(16, 0.5, false, 0.3), c);
+  for (int s = 0; s < 19; ++s) e.step();
+  e.record_timeline(true);
+  e.step();
+  std::set<int> threads_used;
+  for (const TaskRecord& r : e.timeline()) threads_used.insert(r.thread);
+  Run out{(dir / (std::to_string(threads) + "_threads.hdf5")).string(), static_cast<int>(threads_used.size())};
+  e.write_snapshot(out.snapshot);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("snapshots after 20 steps are bitwise identical for 1, 2 and 4 threads") {
+  ThreadAllowance allow(4);  // 4 threads even on a 2-core machine
+  const auto dir = std::filesystem::temp_directory_path() / "sphtask_determinism";
+  std::filesystem::create_directories(dir);
+  const Run one = run(1, dir), two = run(2, dir), four = run(4, dir);
+  CHECK(one.threads_seen == 1);
+  CHECK(two.threads_seen == 2);
+  CHECK(four.threads_seen >= 3);  // the work really was spread over the threads
+
+  for (const char* name : {"Coordinates", "Velocities", "Masses", "SmoothingLengths", "Densities", "Pressures",
+                           "Entropies", "InternalEnergies"}) {
+    const std::string ds = std::string("/PartType0/") + name;
+    const auto a = io::read_dataset(one.snapshot, ds);
+    CAPTURE(ds);
+    CHECK(a == io::read_dataset(two.snapshot, ds));
+    CHECK(a == io::read_dataset(four.snapshot, ds));
+  }
+  CHECK(io::read_int_dataset(one.snapshot, "/PartType0/ParticleIDs") ==
+        io::read_int_dataset(four.snapshot, "/PartType0/ParticleIDs"));
+  std::filesystem::remove_all(dir);
+}
