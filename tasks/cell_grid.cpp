@@ -52,7 +52,7 @@ CellGrid<D>::CellGrid(const std::array<double, 3>& box, double min_width, std::s
   }
   build_numbering();
   build_pair_tasks();
-  cell_start_.assign(num_cells() + 1, 0);
+  sub_start_.assign(num_cells() * subcells + 1, 0);
 }
 
 template <int D> double CellGrid<D>::min_cell_width() const {
@@ -162,16 +162,22 @@ template <int D> void CellGrid<D>::build_pair_tasks() {
       }
 }
 
-template <int D> int CellGrid<D>::cell_of(const std::array<double, 3>& x) const {
+template <int D> int CellGrid<D>::subcell_of(const std::array<double, 3>& x) const {
   std::array<int, D> c;
-  for (int d = 0; d < D; ++d) c[d] = std::clamp(static_cast<int>(x[d] / width_[d]), 0, n_[d] - 1);
-  return cell_id(c);
+  int sub = 0;
+  for (int d = 0; d < D; ++d) {
+    const double f = x[d] / width_[d];  // in cell widths
+    c[d] = std::clamp(static_cast<int>(f), 0, n_[d] - 1);
+    if (f - c[d] >= 0.5) sub |= 1 << d;
+  }
+  return cell_id(c) * subcells + sub;
 }
 
 template <int D> void CellGrid<D>::sort(Particles& p) {
   const std::size_t n = p.size();
-  std::vector<std::uint32_t> cell(n);
-  std::vector<std::uint32_t> count(num_cells() + 1, 0);
+  const int keys = num_cells() * subcells;
+  std::vector<std::uint32_t> key(n);
+  std::vector<std::uint32_t> count(keys + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 3> x{p.x[0][i], p.x[1][i], p.x[2][i]};
     for (int d = 0; d < D; ++d) {
@@ -181,13 +187,13 @@ template <int D> void CellGrid<D>::sort(Particles& p) {
       if (xd >= box_[d]) xd = 0;  // x slightly below 0 can round up to exactly the box size
       x[d] = xd;
     }
-    cell[i] = static_cast<std::uint32_t>(cell_of(x));
-    ++count[cell[i] + 1];
+    key[i] = static_cast<std::uint32_t>(subcell_of(x));
+    ++count[key[i] + 1];
   }
-  for (int c = 0; c < num_cells(); ++c) count[c + 1] += count[c];
-  cell_start_ = count;
+  for (int k = 0; k < keys; ++k) count[k + 1] += count[k];
+  sub_start_ = count;
   std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[count[cell[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) order[count[key[i]]++] = static_cast<std::uint32_t>(i);
   p.permute(order);
 }
 

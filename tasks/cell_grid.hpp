@@ -3,7 +3,9 @@
 // drift), grouped into blocks of cells: a block is the unit of work of one task node.
 //
 // Cells are numbered block-major (all cells of block 0, then block 1, ...), and particles are
-// counting-sorted by cell, so every cell and every block is one contiguous particle range.
+// counting-sorted by cell and, inside a cell, by its 2^D half-width sub-cells, so every sub-cell,
+// cell and block is one contiguous particle range. Sub-cells let pair loops skip the parts of two
+// neighbouring cells that are out of reach (cells are sized by the largest h in the box).
 //
 // Interactions: every pair of neighbouring cells (and every cell with itself) is listed once, with
 // the periodic shift of its second cell. A pair belongs to the block holding the pair's lower
@@ -48,11 +50,15 @@ template <int D> class CellGrid {
   // Sorts particles by cell (stable counting sort), wrapping positions into the box first.
   void sort(Particles& p);
 
+  static constexpr int subcells = 1 << D;
+
   // Particle ranges from the last sort.
-  std::uint32_t cell_begin(int c) const { return cell_start_[c]; }
-  std::uint32_t cell_end(int c) const { return cell_start_[c + 1]; }
-  std::uint32_t block_begin(int b) const { return cell_start_[block_first_cell_[b]]; }
-  std::uint32_t block_end(int b) const { return cell_start_[block_first_cell_[b + 1]]; }
+  std::uint32_t subcell_begin(int c, int s) const { return sub_start_[c * subcells + s]; }
+  std::uint32_t subcell_end(int c, int s) const { return sub_start_[c * subcells + s + 1]; }
+  std::uint32_t cell_begin(int c) const { return sub_start_[c * subcells]; }
+  std::uint32_t cell_end(int c) const { return sub_start_[(c + 1) * subcells]; }
+  std::uint32_t block_begin(int b) const { return cell_begin(block_first_cell_[b]); }
+  std::uint32_t block_end(int b) const { return cell_begin(block_first_cell_[b + 1]); }
   int block_first_cell(int b) const { return block_first_cell_[b]; }
 
   // All 3^D neighbour cells of c (itself included), with shifts; repeated cells with different
@@ -62,7 +68,8 @@ template <int D> class CellGrid {
   // Pair tasks in their fixed global (chain) order.
   const std::vector<PairTask<D>>& pair_tasks() const { return tasks_; }
 
-  int cell_of(const std::array<double, 3>& x) const;
+  // Sub-cell key (cell * 2^D + sub-cell) of a position inside the box.
+  int subcell_of(const std::array<double, 3>& x) const;
 
  private:
   int cell_id(const std::array<int, D>& c) const;
@@ -75,7 +82,7 @@ template <int D> class CellGrid {
   std::vector<std::array<int, D>> coord_;  // cell id -> coordinates
   std::vector<int> id_of_lex_;             // lexicographic cell index -> cell id
   std::vector<int> block_first_cell_;      // block b holds cells [first[b], first[b+1])
-  std::vector<std::uint32_t> cell_start_;  // cell c holds particles [start[c], start[c+1])
+  std::vector<std::uint32_t> sub_start_;   // sub-cell k holds particles [start[k], start[k+1])
   std::vector<PairTask<D>> tasks_;
 };
 

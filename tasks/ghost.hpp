@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "tasks/cell_bounds.hpp"
 #include "tasks/cell_grid.hpp"
 #include "tasks/interactions.hpp"
 #include "tasks/physics/eos.hpp"
@@ -30,8 +31,11 @@ struct GhostReport {
   double failed_h = 0, failed_wcount = 0;
 };
 
+// bounds: of every sub-cell (positions after the drift); the block's own supports are updated
+// to the converged h for the force loop.
 template <int D>
-GhostReport ghost_block(const CellGrid<D>& grid, Particles& p, int block, const GhostParams& gp) {
+GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds, Particles& p, int block,
+                        const GhostParams& gp) {
   using namespace physics;
   GhostReport rep;
   const DensityView<D> dv(p);
@@ -69,7 +73,7 @@ GhostReport ghost_block(const CellGrid<D>& grid, Particles& p, int block, const 
     }
   rep.max_iterations = pending.empty() ? 1 : 2;
 
-  std::vector<std::pair<Range, std::array<double, D>>> cells;
+  std::vector<NeighbourRange<D>> neighbours;
   int current_cell = -1;
   for (int iteration = 2; !pending.empty(); ++iteration) {
     if (iteration > gp.max_iterations) {
@@ -83,13 +87,16 @@ GhostReport ghost_block(const CellGrid<D>& grid, Particles& p, int block, const 
     std::size_t kept = 0;
     for (Pending& q : pending) {
       if (q.cell != current_cell) {  // pending particles are in cell order
-        cells.clear();
+        neighbours.clear();
         for (const auto& [c, shift] : grid.stencil(q.cell))
-          cells.push_back({Range{grid.cell_begin(c), grid.cell_end(c)}, shift});
+          for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
+            if (grid.subcell_begin(c, sub) < grid.subcell_end(c, sub))
+              neighbours.push_back({Range{grid.subcell_begin(c, sub), grid.subcell_end(c, sub)}, shift,
+                                    &bounds[c * CellGrid<D>::subcells + sub]});
         current_cell = q.cell;
       }
       p.h[q.i] = q.h;
-      const DensitySums<D> s = end_density<D>(density_gather<D>(dv, q.i, q.h, cells), p.m[q.i], q.h);
+      const DensitySums<D> s = end_density<D>(density_gather<D>(dv, q.i, q.h, neighbours), p.m[q.i], q.h);
       ++rep.recomputed;
       const HStep step = h_iteration_step<D>(s, q.h, q.bracket, gp.eta, gp.tolerance, h_limit);
       if (step.converged) {
@@ -102,6 +109,11 @@ GhostReport ghost_block(const CellGrid<D>& grid, Particles& p, int block, const 
     }
     pending.resize(kept);
   }
+  // Only the supports: neighbouring ghosts may be reading these boxes in their gathers.
+  for (int c = c0; c < c1; ++c)
+    for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
+      bounds[c * CellGrid<D>::subcells + sub].support =
+          support_of<D>(p, grid.subcell_begin(c, sub), grid.subcell_end(c, sub));
   return rep;
 }
 

@@ -119,6 +119,7 @@ template <int D> class Solver final : public HydroSolver {
                                      *std::max_element(p_.h.begin(), p_.h.end())));
     }
     slots_.assign(grid_->num_blocks(), BlockSlot{});
+    bounds_.assign(grid_->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
     sort();
     build_graph();
   }
@@ -174,30 +175,22 @@ template <int D> class Solver final : public HydroSolver {
       dv.clear(i);
     }
     slots_[b].drift_since_sort += std::sqrt(v2_max) * dt_;
+    for (int c = grid_->block_first_cell(b); c < grid_->block_first_cell(b + 1); ++c)
+      for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
+        bounds_[c * CellGrid<D>::subcells + sub] =
+            bounds_of<D>(p_, grid_->subcell_begin(c, sub), grid_->subcell_end(c, sub));
   }
 
-  void density(int t) {
-    const DensityView<D> dv(p_);
-    for (const CellPair<D>& cp : grid_->pair_tasks()[t].pairs) {
-      const Range ri{grid_->cell_begin(cp.ci), grid_->cell_end(cp.ci)};
-      const Range rj{grid_->cell_begin(cp.cj), grid_->cell_end(cp.cj)};
-      density_cells<D, true>(dv, ri, rj, cp.shift, cp.is_self());
-    }
-  }
+  void density(int t) { density_pair_task<D>(*grid_, bounds_, DensityView<D>(p_), grid_->pair_tasks()[t]); }
 
   void ghost(int b) {
     GhostParams gp{prm_.eta,  prm_.h_tolerance, prm_.gamma, prm_.h_max, h_cell_limit_, prm_.max_ghost_iterations,
                    entropy_from_u_};
-    slots_[b].ghost = ghost_block<D>(*grid_, p_, b, gp);
+    slots_[b].ghost = ghost_block<D>(*grid_, bounds_, p_, b, gp);
   }
 
   void force(int t) {
-    const ForceView<D> fv(p_);
-    for (const CellPair<D>& cp : grid_->pair_tasks()[t].pairs) {
-      const Range ri{grid_->cell_begin(cp.ci), grid_->cell_end(cp.ci)};
-      const Range rj{grid_->cell_begin(cp.cj), grid_->cell_end(cp.cj)};
-      force_cells<D, true>(fv, ri, rj, cp.shift, cp.is_self(), prm_.viscosity);
-    }
+    force_pair_task<D>(*grid_, bounds_, ForceView<D>(p_), grid_->pair_tasks()[t], prm_.viscosity);
   }
 
   void end_force_and_kick(int b) {
@@ -296,6 +289,7 @@ template <int D> class Solver final : public HydroSolver {
   std::unique_ptr<CellGrid<D>> grid_;
   std::unique_ptr<TaskGraph> graph_;
   std::vector<BlockSlot> slots_;
+  std::vector<Bounds<D>> bounds_;  // per sub-cell: written by drift (boxes) and ghost (supports)
   int graph_builds_ = 0;
   std::int64_t step_ = 0;
   // inputs of the current fire, read by the node bodies

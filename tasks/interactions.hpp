@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "tasks/cell_bounds.hpp"
+#include "tasks/cell_grid.hpp"
 #include "tasks/particles.hpp"
 #include "tasks/physics/hydro.hpp"
 
@@ -63,9 +65,11 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 }  // namespace detail
 
 // Sums over the pairs (i in ci, j in cj) with x_j + shift; symmetric updates both sides. With
-// ci == cj and a zero shift this is the cell with itself (each unordered pair once).
+// ci == cj and a zero shift this is the cell with itself (each unordered pair once). With the
+// bounds of cj, particles i out of reach of all of cj are skipped.
 template <int D, bool Symmetric>
-void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell) {
+void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell,
+                   const Bounds<D>* far = nullptr) {
   using namespace physics;
   constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
@@ -76,6 +80,7 @@ void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array
     }
     const double hi_inv = 1.0 / p.h[i];
     const double Hi2 = g2 * p.h[i] * p.h[i];
+    if (far && gap2<D>(xi, *far) >= std::max(Hi2, Symmetric ? far->support * far->support : 0.0)) continue;
     const double mi = p.m[i];
     DensitySums<D> si = p.load(i);
     const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
@@ -107,24 +112,32 @@ void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array
   }
 }
 
-// The density sums of particle i with smoothing length h over the given neighbour cells
+// A sub-cell seen from a particle: its range, its bounds and the shift of its periodic image.
+template <int D> struct NeighbourRange {
+  Range range;
+  std::array<double, D> shift;
+  const Bounds<D>* bounds;
+};
+
+// The density sums of particle i with smoothing length h over the given neighbour sub-cells
 // (x_j + shift), without i itself: what end_density() expects.
 template <int D>
 physics::DensitySums<D> density_gather(const DensityView<D>& p, std::uint32_t i, double h,
-                                       const std::vector<std::pair<Range, std::array<double, D>>>& cells) {
+                                       const std::vector<NeighbourRange<D>>& neighbours) {
   using namespace physics;
   constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
   const double h_inv = 1.0 / h;
   const double H2 = g2 * h * h;
   DensitySums<D> s{};
-  for (const auto& [range, shift] : cells) {
+  for (const NeighbourRange<D>& nb : neighbours) {
     Vec<D> xi, vi;
     for (int d = 0; d < D; ++d) {
-      xi[d] = p.x[d][i] - shift[d];
+      xi[d] = p.x[d][i] - nb.shift[d];
       vi[d] = p.v[d][i];
     }
-    const bool zero_shift = shift == std::array<double, D>{};
-    for (std::uint32_t j = range.begin; j < range.end; ++j) {
+    if (gap2<D>(xi, *nb.bounds) >= H2) continue;
+    const bool zero_shift = nb.shift == std::array<double, D>{};
+    for (std::uint32_t j = nb.range.begin; j < nb.range.end; ++j) {
       if (zero_shift && j == i) continue;
       Vec<D> dx;
       double r2 = 0;
@@ -166,18 +179,20 @@ template <int D> struct ForceView {
 
 template <int D, bool Symmetric>
 void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell,
-                 const physics::ViscosityParams& visc) {
+                 const physics::ViscosityParams& visc, const Bounds<D>* far = nullptr) {
   using namespace physics;
   constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
     Vec<D> xi, vi, ai;
+    for (int d = 0; d < D; ++d) xi[d] = p.x[d][i] - shift[d];
+    const double Hi2 = g2 * p.h[i] * p.h[i];
+    // The force pairs are those within either kernel: reach max(H_i, largest H in cj).
+    if (far && gap2<D>(xi, *far) >= std::max(Hi2, far->support * far->support)) continue;
     for (int d = 0; d < D; ++d) {
-      xi[d] = p.x[d][i] - shift[d];
       vi[d] = p.v[d][i];
       ai[d] = p.a[d][i];
     }
     const ForceSide si = p.side(i);
-    const double Hi2 = g2 * p.h[i] * p.h[i];
     const double mi = p.m[i];
     double adot_i = p.Adot[i], vsig_i = p.v_sig[i];
     const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
@@ -209,6 +224,48 @@ void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<dou
     p.Adot[i] = adot_i;
     p.v_sig[i] = vsig_i;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A cell pair as a task body runs it: sub-cell by sub-cell, skipping sub-cell pairs whose boxes
+// are farther apart than the larger of their kernel supports.
+
+template <int D, class F>
+void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const CellPair<D>& cp, F&& f) {
+  constexpr int S = CellGrid<D>::subcells;
+  const bool self = cp.is_self();
+  for (int a = 0; a < S; ++a) {
+    const Range ra{grid.subcell_begin(cp.ci, a), grid.subcell_end(cp.ci, a)};
+    if (ra.begin == ra.end) continue;
+    const Bounds<D>& ba = bounds[cp.ci * S + a];
+    if (self) f(ra, ra, true, nullptr);
+    for (int b = self ? a + 1 : 0; b < S; ++b) {
+      const Range rb{grid.subcell_begin(cp.cj, b), grid.subcell_end(cp.cj, b)};
+      if (rb.begin == rb.end) continue;
+      const Bounds<D>& bb = bounds[cp.cj * S + b];
+      const double reach = std::max(ba.support, bb.support);
+      if (gap2<D>(ba, bb, cp.shift) >= reach * reach) continue;
+      f(ra, rb, false, &bb);
+    }
+  }
+}
+
+template <int D>
+void density_pair_task(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const DensityView<D>& p,
+                       const PairTask<D>& task) {
+  for (const CellPair<D>& cp : task.pairs)
+    for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+      density_cells<D, true>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
+    });
+}
+
+template <int D>
+void force_pair_task(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const ForceView<D>& p,
+                     const PairTask<D>& task, const physics::ViscosityParams& visc) {
+  for (const CellPair<D>& cp : task.pairs)
+    for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+      force_cells<D, true>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, visc, far);
+    });
 }
 
 }  // namespace sphtask::tasks

@@ -86,14 +86,14 @@ template <int D> void grid_equals_brute_force(std::size_t n, std::array<double, 
   tasks::CellGrid<D> grid(box, physics::kernel_gamma<D> * h_max, n, 64);
   grid.sort(p);
   const physics::ViscosityParams visc{0.8, 3.0};
-  // The force reads rho, which the density phase writes: one phase after the other, as in a step.
-  for (int phase = 0; phase < 2; ++phase)
-    for (const auto& task : grid.pair_tasks())
-      for (const auto& cp : task.pairs) {
-        const Range ri{grid.cell_begin(cp.ci), grid.cell_end(cp.ci)}, rj{grid.cell_begin(cp.cj), grid.cell_end(cp.cj)};
-        if (phase == 0) tasks::density_cells<D, true>(tasks::DensityView<D>(p), ri, rj, cp.shift, cp.is_self());
-        else tasks::force_cells<D, true>(tasks::ForceView<D>(p), ri, rj, cp.shift, cp.is_self(), visc);
-      }
+  // What a step does: boxes and supports per sub-cell, then all density tasks, then (the force
+  // reads rho) all force tasks.
+  std::vector<tasks::Bounds<D>> bounds(grid.num_cells() * tasks::CellGrid<D>::subcells);
+  for (int c = 0; c < grid.num_cells(); ++c)
+    for (int s = 0; s < tasks::CellGrid<D>::subcells; ++s)
+      bounds[c * tasks::CellGrid<D>::subcells + s] = tasks::bounds_of<D>(p, grid.subcell_begin(c, s), grid.subcell_end(c, s));
+  for (const auto& task : grid.pair_tasks()) tasks::density_pair_task<D>(grid, bounds, tasks::DensityView<D>(p), task);
+  for (const auto& task : grid.pair_tasks()) tasks::force_pair_task<D>(grid, bounds, tasks::ForceView<D>(p), task, visc);
   const auto rho = test::density_brute<D>(p, box);
   const auto force = test::force_brute<D>(p, box, visc);
   std::size_t pairs = 0;

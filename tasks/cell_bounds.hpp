@@ -1,0 +1,61 @@
+#pragma once
+// Where the particles of a sub-cell really are and how far their kernels reach: the pair loops
+// skip sub-cell pairs, and particles, that are out of each other's reach.
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "tasks/particles.hpp"
+#include "tasks/physics/kernel.hpp"
+
+namespace sphtask::tasks {
+
+template <int D> struct Bounds {
+  std::array<double, D> lo, hi;  // bounding box of the positions (lo > hi when empty)
+  double support = 0;            // largest kernel support gamma_K h
+};
+
+// Bounding box of particles [begin, end); support from their h.
+template <int D> Bounds<D> bounds_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+  Bounds<D> b;
+  b.lo.fill(std::numeric_limits<double>::infinity());
+  b.hi.fill(-std::numeric_limits<double>::infinity());
+  double h_max = 0;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    for (int d = 0; d < D; ++d) {
+      b.lo[d] = std::min(b.lo[d], p.x[d][i]);
+      b.hi[d] = std::max(b.hi[d], p.x[d][i]);
+    }
+    h_max = std::max(h_max, p.h[i]);
+  }
+  b.support = physics::kernel_gamma<D> * h_max;
+  return b;
+}
+
+template <int D> double support_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+  double h_max = 0;
+  for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
+  return physics::kernel_gamma<D> * h_max;
+}
+
+// Squared distance from point x to box b.
+template <int D> double gap2(const std::array<double, D>& x, const Bounds<D>& b) {
+  double g = 0;
+  for (int d = 0; d < D; ++d) {
+    const double out = std::max({b.lo[d] - x[d], x[d] - b.hi[d], 0.0});
+    g += out * out;
+  }
+  return g;
+}
+
+// Squared distance between box a and box b moved by shift.
+template <int D> double gap2(const Bounds<D>& a, const Bounds<D>& b, const std::array<double, D>& shift) {
+  double g = 0;
+  for (int d = 0; d < D; ++d) {
+    const double out = std::max({b.lo[d] + shift[d] - a.hi[d], a.lo[d] - b.hi[d] - shift[d], 0.0});
+    g += out * out;
+  }
+  return g;
+}
+
+}  // namespace sphtask::tasks
