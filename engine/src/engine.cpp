@@ -102,6 +102,19 @@ void check_output_dir(const std::string& dir) {
   if (!std::ofstream(probe)) throw output_error(fmt::format("{}: the output directory is not writable", dir));
   std::filesystem::remove(probe, ec);
 }
+
+// A new run replaces the snapshots an earlier run left under the same name, so that the last
+// file in name order is always this run's newest.
+void remove_old_snapshots(const std::string& dir, const std::string& basename) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t k = basename.size();
+    if (name.size() == k + 10 && name.compare(0, k, basename) == 0 && name[k] == '_' &&
+        name.compare(k + 5, 5, ".hdf5") == 0 &&
+        std::all_of(name.begin() + k + 1, name.begin() + k + 5, [](char c) { return c >= '0' && c <= '9'; }))
+      std::filesystem::remove(entry.path());
+  }
+}
 }  // namespace
 
 Engine::Engine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -158,6 +171,7 @@ void Engine::run(const RunPlan& plan, const RunObserver& observer) {
     }
 
   check_output_dir(plan.output_dir);
+  remove_old_snapshots(plan.output_dir, plan.basename);
   int index = 0;
   double last_written = -unlimited;
   auto snapshot = [&] {

@@ -19,8 +19,9 @@ TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-1
   Engine e = Engine::from_arrays(test::periodic_box(12, 0.5, false, 0.3), c);
   const Totals before = e.totals();
   double worst = 0;
+  int resorts = 0;
   for (int s = 0; s < 50; ++s) {
-    e.step();
+    resorts += e.step().rebuilt;
     const Totals t = e.totals();
     std::array<double, 3> dp{};
     for (int d = 0; d < 3; ++d) dp[d] = t.momentum[d] - before.momentum[d];
@@ -29,6 +30,9 @@ TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-1
   MESSAGE("largest |P(t) - P(0)| / sum m|v| = ", worst, " over 50 steps to t = ", e.time());
   CHECK(worst < 1e-12);
   CHECK(e.totals().thermal > before.thermal);  // the random flow shocks and heats: forces were not zero
+  // Particles were re-sorted into cells on the way, with the graph built once for the grid.
+  CHECK(resorts > 0);
+  CHECK(e.graph_stats().builds == 1);
 }
 
 TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 100 steps") {

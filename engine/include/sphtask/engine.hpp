@@ -116,7 +116,8 @@ struct RunPlan {
   double snapshot_dt = 0;               // 0: no snapshots between the first and the last
   std::vector<double> snapshot_times;   // explicit output times (with or instead of snapshot_dt)
   std::string output_dir = ".";
-  std::string basename = "snapshot";    // snapshot_0000.hdf5, snapshot_0001.hdf5, ...
+  std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; run() first removes the files
+                                        // of that pattern an earlier run left in output_dir
 };
 
 struct RunObserver {

@@ -1,0 +1,56 @@
+// Flow-graph overhead: build time and fire time per node of the step graph of a box of about
+// n particles, with empty node bodies, so only the scheduling is measured.
+//   bench_graph [particles (default 250000)] [block particles (default 256)] [fires (default 50)]
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "tasks/cell_grid.hpp"
+#include "tasks/task_graph.hpp"
+
+using namespace sphtask::tasks;
+
+int main(int argc, char** argv) {
+  const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 250000;
+  const int block = argc > 2 ? std::atoi(argv[2]) : 256;
+  const int fires = argc > 3 ? std::atoi(argv[3]) : 50;
+  // Cells as the solver makes them for ~48 neighbours: 1.25 kernel supports of a uniform box.
+  const double spacing = std::cbrt(1.0 / static_cast<double>(n));
+  const CellGrid<3> grid({1, 1, 1}, 1.25 * 1.825742 * 1.2348 * spacing, n, block);
+  GraphTopology topo;
+  topo.num_blocks = grid.num_blocks();
+  for (const auto& t : grid.pair_tasks()) topo.pair_task_blocks.push_back(t.touched);
+  auto noop = [](int) {};
+  GraphBodies bodies{noop, noop, noop, noop, noop, noop, noop, [] {}};
+
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 16);
+  std::printf("particles %zu, cells %d, blocks %d, pair tasks %zu\n", n, grid.num_cells(), grid.num_blocks(),
+              grid.pair_tasks().size());
+  for (int threads : {1, 2, 4}) {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      TaskGraph g(topo, bodies);
+      const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::vector<double> times;
+      for (int k = 0; k < fires; ++k) {
+        const auto f0 = std::chrono::steady_clock::now();
+        g.fire(false);
+        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count());
+      }
+      std::sort(times.begin(), times.end());
+      const double median = times[times.size() / 2];
+      const double nodes = static_cast<double>(g.num_nodes());
+      std::printf("threads %d: %zu nodes, %zu edges; build %.2f ms (%.3f us/node); fire median %.3f ms "
+                  "(%.3f us/node, %.3f core-us/node)\n",
+                  threads, g.num_nodes(), g.counts().edges, 1e3 * build, 1e6 * build / nodes, 1e3 * median,
+                  1e6 * median / nodes, 1e6 * median * threads / nodes);
+    });
+  }
+}
