@@ -37,7 +37,7 @@ template <int D> class Solver final : public HydroSolver {
       entropy_from_u_ = !entropy_given;
       h_cell_limit_ = grid_->min_cell_width() / physics::kernel_gamma<D>;
       graph_->fire(false);
-      StepReport rep = report(0);
+      StepReport rep = report();
       if (rep.h_capped == 0) {
         if (entropy_from_u_) p_.A = p_.A_pred;
         entropy_from_u_ = false;
@@ -45,7 +45,7 @@ template <int D> class Solver final : public HydroSolver {
         return rep;
       }
       // Some h wanted more than the cells allow: start again with wider cells (A still holds u).
-      if (attempt == 8) fail_capped(0);
+      if (attempt == 8) fail_capped();
       h_max = rep.h_max * 2;
     }
   }
@@ -80,7 +80,7 @@ template <int D> class Solver final : public HydroSolver {
     graph_->fire(record);
     // Particles capped at h_cell_limit_ keep fewer neighbours than the target for this one step
     // (reported); their h now fills the cells, so the next step re-grids.
-    StepReport rep = report(step);
+    StepReport rep = report();
     rep.sorted = sorted;
     rep.regridded = regridded;
     return rep;
@@ -143,7 +143,7 @@ template <int D> class Solver final : public HydroSolver {
     bodies.force = [this](int t) { force(t); };
     bodies.kick2 = [this](int b) { end_force_and_kick(b); };
     bodies.timestep = [this](int b) { timestep(b); };
-    bodies.collect = [] {};  // the host reduces the per-block slots after the fire
+    bodies.collect = [this] { collect(); };
     graph_ = std::make_unique<TaskGraph>(topo, std::move(bodies));
     ++graph_builds_;
   }
@@ -238,11 +238,21 @@ template <int D> class Solver final : public HydroSolver {
     s.a_max = std::sqrt(s.a_max);
   }
 
+  // The global time step for the next fire: the smallest over the blocks (a min does not depend on
+  // the order, but the loop is in block order anyway).
+  void collect() {
+    dt_next_ = std::numeric_limits<double>::infinity();
+    for (const BlockSlot& s : slots_)
+      if (s.dt_min < dt_next_) {
+        dt_next_ = s.dt_min;
+        dt_limiter_ = s.dt_particle;
+      }
+  }
+
   // ---- after a fire ---------------------------------------------------------------------------
 
-  StepReport report(std::int64_t step) {
+  StepReport report() const {
     StepReport rep;
-    rep.dt_next = std::numeric_limits<double>::infinity();
     for (const BlockSlot& s : slots_) {
       if (s.ghost.failed >= 0) fail_ghost(s.ghost);
       if (s.bad >= 0) fail_value(s.bad, s.bad_what);
@@ -250,12 +260,9 @@ template <int D> class Solver final : public HydroSolver {
       rep.ghost_recomputed += s.ghost.recomputed;
       rep.h_capped += s.ghost.capped;
       rep.h_max = std::max(rep.h_max, s.h_max);
-      if (s.dt_min < rep.dt_next) {
-        rep.dt_next = s.dt_min;
-        rep.dt_limiter_id = p_.id[s.dt_particle];
-      }
     }
-    (void)step;
+    rep.dt_next = dt_next_;
+    rep.dt_limiter_id = p_.id[dt_limiter_];
     return rep;
   }
 
@@ -278,10 +285,10 @@ template <int D> class Solver final : public HydroSolver {
                                    p_.v_sig[i]));
   }
 
-  [[noreturn]] void fail_capped(std::int64_t step) const {
+  [[noreturn]] void fail_capped() const {
     throw PhysicsError(fmt::format(
         "step {}: smoothing lengths keep outgrowing the cells (largest h {:.6g}); too few neighbours in the box?",
-        step, *std::max_element(p_.h.begin(), p_.h.end())));
+        step_, *std::max_element(p_.h.begin(), p_.h.end())));
   }
 
   HydroParams prm_;
@@ -296,6 +303,9 @@ template <int D> class Solver final : public HydroSolver {
   double dt_ = 0;
   double h_cell_limit_ = 0;
   bool entropy_from_u_ = false;
+  // written by the collect node
+  double dt_next_ = 0;
+  std::uint32_t dt_limiter_ = 0;
 };
 
 }  // namespace

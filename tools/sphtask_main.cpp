@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -69,6 +70,9 @@ class Progress {
     step_seconds_ += s.wall_seconds;
     updates_ += s.updates;
     ++steps_;
+    if (s.h_capped > 0)
+      fmt::print(stderr, "sphtask: warning: step {}: {} particles could not reach their target h within the cells "
+                         "(fewer neighbours this step; the grid is rebuilt)\n", s.step, s.h_capped);
     const auto now = std::chrono::steady_clock::now();
     // Every step at first, then about once a second.
     if (quiet_ || (steps_ > 10 && now - last_ < std::chrono::seconds(1))) return;
@@ -78,8 +82,9 @@ class Progress {
     std::fflush(stdout);
   }
 
-  void summary(const sphtask::Engine& e, int threads, double total_seconds) const {
+  void summary(const sphtask::Engine& e, const sphtask::Totals& start, int threads, double total_seconds) const {
     const sphtask::MemoryStats m = e.memory();
+    const sphtask::Totals end = e.totals();
     const sphtask::GraphStats g = e.graph_stats();
     const double n = static_cast<double>(e.size());
     fmt::print("done: {} steps to t = {:.6g} in {:.3f} s ({:.3f} s in steps): {:.3e} particle-updates/s on {} threads\n",
@@ -88,6 +93,11 @@ class Progress {
     fmt::print("memory: peak {:.1f} MiB ({:.0f} bytes/particle), particle arrays {:.1f} MiB ({:.0f} bytes/particle)\n",
                m.peak_rss_bytes / 1048576.0, m.peak_rss_bytes / n, m.particle_bytes / 1048576.0,
                m.particle_bytes / n);
+    const double dp = std::hypot(end.momentum[0] - start.momentum[0], end.momentum[1] - start.momentum[1],
+                                 end.momentum[2] - start.momentum[2]);
+    fmt::print("conservation: E/E0 - 1 = {:.3e}, |P - P0| / sum m|v| = {:.3e}\n",
+               (end.kinetic + end.thermal) / (start.kinetic + start.thermal) - 1,
+               end.momentum_scale > 0 ? dp / end.momentum_scale : 0.0);
     fmt::print("graph: {} cells in {} blocks, {} nodes, {} edges, built {} time(s), last in {:.2f} ms\n",
                g.cells[0] * g.cells[1] * g.cells[2], g.blocks[0] * g.blocks[1] * g.blocks[2], g.nodes, g.edges,
                g.builds, 1e3 * g.build_seconds);
@@ -153,6 +163,7 @@ int main(int argc, char** argv) {
                  engine.next_dt());
 
     Progress progress(o.quiet, engine.size());
+    const sphtask::Totals start = engine.totals();
     sphtask::RunObserver observer;
     observer.on_step = [&](const sphtask::StepInfo& s) { progress.step(s); };
     observer.on_snapshot = [&](const std::string& path, double t) {
@@ -160,7 +171,8 @@ int main(int argc, char** argv) {
     };
     engine.run(plan, observer);
     if (!o.quiet)
-      progress.summary(engine, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      progress.summary(engine, start, threads,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return ok;
   } catch (const sphtask::input_error& e) {
     return fail(bad_input, e.what());

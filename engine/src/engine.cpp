@@ -84,7 +84,7 @@ struct Engine::Impl {
       throw physics_error(fmt::format(
           "step {}: time step collapse: dt = {:.3e} is below TimeIntegration:dt_min = {:.3e}, set by particle ID {}",
           steps, dt_next, config.dt_min, rep.dt_limiter_id));
-    return {steps, time, dt, wall, particles().size(), rep.sorted};
+    return {steps, time, dt, wall, particles().size(), rep.sorted, rep.ghost_iterations, rep.h_capped};
   }
 
   void write_snapshot(const std::string& path) const {

@@ -72,6 +72,9 @@ struct StepInfo {
   double wall_seconds = 0;      // of this step
   std::uint64_t updates = 0;    // particles updated in this step
   bool rebuilt = false;         // particles re-sorted into cells before the step
+  int h_iterations = 0;         // most density evaluations any particle needed
+  std::uint64_t h_capped = 0;   // particles held below their target h by the cell size this step
+                                // (fewer neighbours than asked for; the next step re-grids)
 };
 
 // A field of the current state, in the engine's current particle order (match by "id").
