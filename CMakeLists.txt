@@ -18,6 +18,7 @@ find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # Flags shared by every target of the project.
 add_library(sphtask_flags INTERFACE)

@@ -2,6 +2,7 @@ configure_file(include/sphtask/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 
 add_library(sphtask_engine STATIC
   src/engine.cpp
+  src/parameters.cpp
   src/particle_setup.cpp
   src/snapshot.cpp
   src/thread_allowance.cpp)

@@ -16,7 +16,8 @@ template <int D> struct Bounds {
 };
 
 // Bounding box of particles [begin, end); support from their h.
-template <int D> Bounds<D> bounds_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+template <class K> Bounds<K::dim> bounds_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+  constexpr int D = K::dim;
   Bounds<D> b;
   b.lo.fill(std::numeric_limits<double>::infinity());
   b.hi.fill(-std::numeric_limits<double>::infinity());
@@ -28,14 +29,14 @@ template <int D> Bounds<D> bounds_of(const Particles& p, std::uint32_t begin, st
     }
     h_max = std::max(h_max, p.h[i]);
   }
-  b.support = physics::kernel_gamma<D> * h_max;
+  b.support = physics::kernel_gamma<K> * h_max;
   return b;
 }
 
-template <int D> double support_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+template <class K> double support_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
   double h_max = 0;
   for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
-  return physics::kernel_gamma<D> * h_max;
+  return physics::kernel_gamma<K> * h_max;
 }
 
 // Squared distance from point x to box b.

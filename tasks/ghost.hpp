@@ -21,6 +21,9 @@ struct GhostParams {
   double h_cell_limit;  // largest h the cell grid can serve this step
   int max_iterations;
   bool entropy_from_u;  // first pass: A holds u; write A_pred = A(u, rho)
+  double alpha;         // constant viscosity alpha (when particles carry no alpha of their own)
+  bool balsara;         // multiply alpha by the Balsara factor (needs the curl)
+  bool conduction;      // keep u_pred and P for the conduction term
 };
 
 struct GhostReport {
@@ -33,13 +36,15 @@ struct GhostReport {
 
 // bounds: of every sub-cell (positions after the drift); the block's own supports are updated
 // to the converged h for the force loop.
-template <int D>
-GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds, Particles& p, int block,
+template <class K, bool Curl>
+GhostReport ghost_block(const CellGrid<K::dim>& grid, std::vector<Bounds<K::dim>>& bounds, Particles& p, int block,
                         const GhostParams& gp) {
+  constexpr int D = K::dim;
   using namespace physics;
   GhostReport rep;
   const DensityView<D> dv(p);
   const double h_limit = std::min(gp.h_max, gp.h_cell_limit);
+  const bool own_alpha = !p.alpha.empty();
 
   struct Pending {
     std::uint32_t i;
@@ -53,10 +58,15 @@ GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds,
     dv.store(i, s);
     if (at_limit && gp.h_cell_limit < gp.h_max) ++rep.capped;
     if (gp.entropy_from_u) p.A_pred[i] = entropy_from_internal_energy(p.A[i], s.rho, gp.gamma);
-    const ForceInputs f = prepare_force<D>(s, p.A_pred[i], p.h[i], gp.gamma);
+    const ForceInputs f =
+        prepare_force<D>(s, p.A_pred[i], p.h[i], gp.gamma, own_alpha ? p.alpha[i] : gp.alpha, gp.balsara);
     p.pterm[i] = f.pterm;
     p.c[i] = f.c;
-    p.balsara[i] = f.balsara;
+    p.visc[i] = f.visc;
+    if (gp.conduction) {
+      p.P[i] = f.P;
+      p.u_pred[i] = f.P / ((gp.gamma - 1) * s.rho);
+    }
     for (int d = 0; d < D; ++d) p.a[d][i] = 0;
     p.Adot[i] = 0;
     p.v_sig[i] = f.c;  // an isolated particle still has a sound-crossing time step
@@ -65,7 +75,7 @@ GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds,
   const int c0 = grid.block_first_cell(block), c1 = grid.block_first_cell(block + 1);
   for (int c = c0; c < c1; ++c)
     for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
-      const DensitySums<D> s = end_density<D>(dv.load(i), p.m[i], p.h[i]);
+      const DensitySums<D> s = end_density<K>(dv.load(i), p.m[i], p.h[i]);
       HBracket bracket;
       const HStep step = h_iteration_step<D>(s, p.h[i], bracket, gp.eta, gp.tolerance, h_limit);
       if (step.converged) finish(i, s, step.at_limit);
@@ -96,7 +106,7 @@ GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds,
         current_cell = q.cell;
       }
       p.h[q.i] = q.h;
-      const DensitySums<D> s = end_density<D>(density_gather<D>(dv, q.i, q.h, neighbours), p.m[q.i], q.h);
+      const DensitySums<D> s = end_density<K>(density_gather<K, Curl>(dv, q.i, q.h, neighbours), p.m[q.i], q.h);
       ++rep.recomputed;
       const HStep step = h_iteration_step<D>(s, q.h, q.bracket, gp.eta, gp.tolerance, h_limit);
       if (step.converged) {
@@ -113,7 +123,7 @@ GhostReport ghost_block(const CellGrid<D>& grid, std::vector<Bounds<D>>& bounds,
   for (int c = c0; c < c1; ++c)
     for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
       bounds[c * CellGrid<D>::subcells + sub].support =
-          support_of<D>(p, grid.subcell_begin(c, sub), grid.subcell_end(c, sub));
+          support_of<K>(p, grid.subcell_begin(c, sub), grid.subcell_end(c, sub));
   return rep;
 }
 

@@ -25,17 +25,29 @@ struct alignas(64) BlockSlot {
   const char* bad_what = "";
 };
 
-template <int D> class Solver final : public HydroSolver {
+template <class K> class Solver final : public HydroSolver {
+  static constexpr int D = K::dim;
+
  public:
-  Solver(Particles particles, const HydroParams& params) : prm_(params), p_(std::move(particles)) {}
+  Solver(Particles particles, const HydroParams& params)
+      : prm_(params), p_(std::move(particles)), curl_(params.viscosity != ViscosityModel::constant),
+        conduction_(params.conduction_alpha > 0) {
+    // Only the fields this scheme uses are allocated.
+    if (prm_.viscosity == ViscosityModel::morris_monaghan) p_.allocate_optional("alpha", prm_.alpha_switch.alpha_min);
+    if (conduction_) {
+      p_.allocate_optional("u_pred");
+      p_.allocate_optional("P");
+    }
+    force_params_ = {prm_.viscosity_params, prm_.conduction_alpha};
+  }
 
   StepReport initialise(bool entropy_given) override {
     double h_max = *std::max_element(p_.h.begin(), p_.h.end());
     for (int attempt = 0;; ++attempt) {
-      regrid(physics::kernel_gamma<D> * h_max * prm_.cell_margin);
+      regrid(physics::kernel_gamma<K> * h_max * prm_.cell_margin);
       dt_ = 0;
       entropy_from_u_ = !entropy_given;
-      h_cell_limit_ = grid_->min_cell_width() / physics::kernel_gamma<D>;
+      h_cell_limit_ = grid_->min_cell_width() / physics::kernel_gamma<K>;
       graph_->fire(false);
       StepReport rep = report();
       if (rep.h_capped == 0) {
@@ -50,6 +62,10 @@ template <int D> class Solver final : public HydroSolver {
     }
   }
 
+  void prepare() override {
+    regrid(physics::kernel_gamma<K> * *std::max_element(p_.h.begin(), p_.h.end()) * prm_.cell_margin);
+  }
+
   StepReport step(double dt, std::int64_t step, bool record) override {
     using physics::kernel_gamma;
     step_ = step;
@@ -61,7 +77,7 @@ template <int D> class Solver final : public HydroSolver {
       a_max = std::max(a_max, s.a_max);
     }
     const double this_drift = (v_max + 0.5 * a_max * dt) * dt;
-    const double support = kernel_gamma<D> * h_max;
+    const double support = kernel_gamma<K> * h_max;
     // Room for h to grow 10% in the ghost before the cells would be too small.
     auto fits = [&](double moved) { return 1.1 * support + 2 * moved <= grid_->min_cell_width(); };
     bool sorted = false, regridded = false;
@@ -76,7 +92,7 @@ template <int D> class Solver final : public HydroSolver {
       drifted = 0;
     }
     dt_ = dt;
-    h_cell_limit_ = (grid_->min_cell_width() - 2 * (drifted + this_drift)) / kernel_gamma<D>;
+    h_cell_limit_ = (grid_->min_cell_width() - 2 * (drifted + this_drift)) / kernel_gamma<K>;
     graph_->fire(record);
     // Particles capped at h_cell_limit_ keep fewer neighbours than the target for this one step
     // (reported); their h now fills the cells, so the next step re-grids.
@@ -87,6 +103,7 @@ template <int D> class Solver final : public HydroSolver {
   }
 
   const Particles& particles() const override { return p_; }
+  double kernel_gamma() const override { return physics::kernel_gamma<K>; }
   const std::vector<TaskRecord>& timeline() const override { return graph_->records(); }
 
   GridInfo grid_info() const override {
@@ -155,7 +172,18 @@ template <int D> class Solver final : public HydroSolver {
     const Range r = block_range(b);
     for (int d = 0; d < D; ++d)
       for (std::uint32_t i = r.begin; i < r.end; ++i) p_.v[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt_);
-    for (std::uint32_t i = r.begin; i < r.end; ++i) p_.A[i] = physics::half_kick(p_.A[i], p_.Adot[i], dt_);
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      // Conduction can cool: never lose more than half the entropy in a half step (as SWIFT).
+      const double dA = conduction_ ? std::max(p_.Adot[i] * 0.5 * dt_, -0.5 * p_.A[i]) : p_.Adot[i] * 0.5 * dt_;
+      p_.A[i] += dA;
+    }
+    if (!p_.alpha.empty()) {
+      const physics::ViscositySwitch& sw = prm_.alpha_switch;
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        const double rate = physics::alpha_rate(p_.alpha[i], p_.div_v[i], p_.h[i], p_.c[i], sw);
+        p_.alpha[i] = std::clamp(physics::half_kick(p_.alpha[i], rate, dt_), sw.alpha_min, sw.alpha_max);
+      }
+    }
   }
 
   void drift(int b) {
@@ -170,7 +198,7 @@ template <int D> class Solver final : public HydroSolver {
         v2 += p_.v[d][i] * p_.v[d][i];
       }
       v2_max = std::max(v2_max, v2);
-      p_.A_pred[i] = physics::half_kick(p_.A[i], p_.Adot[i], dt_);
+      p_.A_pred[i] = std::max(physics::half_kick(p_.A[i], p_.Adot[i], dt_), 0.5 * p_.A[i]);
       p_.h[i] = std::min(physics::predict_h<D>(p_.h[i], p_.div_v[i], dt_), h_cell_limit_);
       dv.clear(i);
     }
@@ -178,25 +206,47 @@ template <int D> class Solver final : public HydroSolver {
     for (int c = grid_->block_first_cell(b); c < grid_->block_first_cell(b + 1); ++c)
       for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
         bounds_[c * CellGrid<D>::subcells + sub] =
-            bounds_of<D>(p_, grid_->subcell_begin(c, sub), grid_->subcell_end(c, sub));
+            bounds_of<K>(p_, grid_->subcell_begin(c, sub), grid_->subcell_end(c, sub));
   }
 
-  void density(int t) { density_pair_task<D>(*grid_, bounds_, DensityView<D>(p_), grid_->pair_tasks()[t]); }
+  void density(int t) {
+    const DensityView<D> dv(p_);
+    const PairTask<D>& task = grid_->pair_tasks()[t];
+    curl_ ? density_pair_task<K, true>(*grid_, bounds_, dv, task) : density_pair_task<K, false>(*grid_, bounds_, dv, task);
+  }
 
   void ghost(int b) {
-    GhostParams gp{prm_.eta,  prm_.h_tolerance, prm_.gamma, prm_.h_max, h_cell_limit_, prm_.max_ghost_iterations,
-                   entropy_from_u_};
-    slots_[b].ghost = ghost_block<D>(*grid_, bounds_, p_, b, gp);
+    const GhostParams gp{prm_.eta,
+                         prm_.h_tolerance,
+                         prm_.gamma,
+                         prm_.h_max,
+                         h_cell_limit_,
+                         prm_.max_ghost_iterations,
+                         entropy_from_u_,
+                         prm_.alpha,
+                         curl_,
+                         conduction_};
+    slots_[b].ghost = curl_ ? ghost_block<K, true>(*grid_, bounds_, p_, b, gp)
+                            : ghost_block<K, false>(*grid_, bounds_, p_, b, gp);
   }
 
   void force(int t) {
-    force_pair_task<D>(*grid_, bounds_, ForceView<D>(p_), grid_->pair_tasks()[t], prm_.viscosity);
+    const ForceView<D> fv(p_);
+    const PairTask<D>& task = grid_->pair_tasks()[t];
+    conduction_ ? force_pair_task<K, true>(*grid_, bounds_, fv, task, force_params_)
+                : force_pair_task<K, false>(*grid_, bounds_, fv, task, force_params_);
   }
 
   void end_force_and_kick(int b) {
     const Range r = block_range(b);
     for (std::uint32_t i = r.begin; i < r.end; ++i)
       p_.Adot[i] = physics::end_force_entropy_rate(p_.Adot[i], p_.rho[i], prm_.gamma);
+    if (prm_.potential.type != physics::ExternalPotential::Type::none)
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        const double x[3] = {p_.x[0][i], p_.x[1][i], p_.x[2][i]};
+        const auto g = physics::external_acceleration<D>(prm_.potential, x);
+        for (int d = 0; d < D; ++d) p_.a[d][i] += g[d];
+      }
     kick(b);
   }
 
@@ -207,7 +257,11 @@ template <int D> class Solver final : public HydroSolver {
     s.h_max = s.v_max = s.a_max = 0;
     s.bad = -1;
     for (std::uint32_t i = r.begin; i < r.end; ++i) {
-      const double dt = physics::timestep<D>(p_.h[i], p_.v_sig[i], p_.div_v[i], prm_.cfl, prm_.max_volume_change);
+      double dt = physics::timestep<K>(p_.h[i], p_.v_sig[i], p_.div_v[i], prm_.cfl, prm_.max_volume_change);
+      if (prm_.potential.type == physics::ExternalPotential::Type::point_mass) {
+        const double x[3] = {p_.x[0][i], p_.x[1][i], p_.x[2][i]};
+        dt = std::min(dt, physics::external_timestep<D>(prm_.potential, x));
+      }
       if (dt < s.dt_min) {
         s.dt_min = dt;
         s.dt_particle = i;
@@ -293,6 +347,9 @@ template <int D> class Solver final : public HydroSolver {
 
   HydroParams prm_;
   Particles p_;
+  bool curl_;        // the Balsara switch needs the velocity curl
+  bool conduction_;
+  ForceParams force_params_;
   std::unique_ptr<CellGrid<D>> grid_;
   std::unique_ptr<TaskGraph> graph_;
   std::vector<BlockSlot> slots_;
@@ -311,12 +368,26 @@ template <int D> class Solver final : public HydroSolver {
 }  // namespace
 
 std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params) {
-  switch (params.dimension) {
-    case 1: return std::make_unique<Solver<1>>(std::move(particles), params);
-    case 2: return std::make_unique<Solver<2>>(std::move(particles), params);
-    case 3: return std::make_unique<Solver<3>>(std::move(particles), params);
+  using physics::CubicSpline, physics::QuinticSpline, physics::WendlandC2;
+  auto make = [&]<class K>() -> std::unique_ptr<HydroSolver> {
+    return std::make_unique<Solver<K>>(std::move(particles), params);
+  };
+  const int d = params.dimension;
+  if (d < 1 || d > 3) throw std::invalid_argument(fmt::format("dimension {} is not 1, 2 or 3", d));
+  switch (params.kernel) {
+    case KernelType::cubic_spline:
+      return d == 1 ? make.template operator()<CubicSpline<1>>()
+             : d == 2 ? make.template operator()<CubicSpline<2>>()
+                      : make.template operator()<CubicSpline<3>>();
+    case KernelType::quintic_spline:
+      return d == 1 ? make.template operator()<QuinticSpline<1>>()
+             : d == 2 ? make.template operator()<QuinticSpline<2>>()
+                      : make.template operator()<QuinticSpline<3>>();
+    case KernelType::wendland_c2:
+      if (d == 1) throw std::invalid_argument("the Wendland C2 kernel is available in 2D and 3D only");
+      return d == 2 ? make.template operator()<WendlandC2<2>>() : make.template operator()<WendlandC2<3>>();
   }
-  throw std::invalid_argument(fmt::format("dimension {} is not 1, 2 or 3", params.dimension));
+  throw std::invalid_argument("unknown kernel");
 }
 
 }  // namespace sphtask::tasks

@@ -13,6 +13,7 @@
 
 #include "tasks/particles.hpp"
 #include "tasks/physics/hydro.hpp"
+#include "tasks/physics/potential.hpp"
 #include "tasks/task_graph.hpp"
 
 namespace sphtask::tasks {
@@ -22,9 +23,14 @@ struct PhysicsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+enum class KernelType { cubic_spline, quintic_spline, wendland_c2 };
+enum class ViscosityModel { constant, balsara, morris_monaghan };
+
 struct HydroParams {
   int dimension = 3;
   std::array<double, 3> box{1, 1, 1};
+  bool periodic = true;              // false: open boundaries (cells cover the particles)
+  KernelType kernel = KernelType::cubic_spline;
   double gamma = 5.0 / 3.0;
   double eta = 1.2348;               // resolution_eta: h = eta (m / rho)^(1/D)
   double h_tolerance = 1e-4;
@@ -32,7 +38,14 @@ struct HydroParams {
   double h_max = std::numeric_limits<double>::infinity();
   double cfl = 0.1;
   double max_volume_change = 1.4;    // per step, as SWIFT's SPH:max_volume_change
-  physics::ViscosityParams viscosity;
+  // Viscosity: constant alpha; alpha times the Balsara factor (Gadget-2, the default); or a
+  // per-particle alpha evolved by the Morris-Monaghan switch, times the Balsara factor.
+  ViscosityModel viscosity = ViscosityModel::balsara;
+  double alpha = 0.8;
+  physics::ViscositySwitch alpha_switch;
+  physics::ViscosityParams viscosity_params;
+  double conduction_alpha = 0;       // artificial conduction (Price 2008); 0: off
+  physics::ExternalPotential potential;
   int block_particles = 256;         // target particles per block (task granularity)
   double cell_margin = 1.25;         // new cells are this much wider than the largest support
 };
@@ -62,10 +75,13 @@ class HydroSolver {
   // The first pass at dt = 0: rho^0, h^0, then A^0 from u (unless the IC gave entropies),
   // a^0, Adot^0 and dt^0. Call once, before step().
   virtual StepReport initialise(bool entropy_given) = 0;
+  // Only the cell grid and the graph of the first pass (for a dry run); fires nothing.
+  virtual void prepare() = 0;
   // One kick-drift-kick step of length dt; `step` numbers it in diagnostics.
   virtual StepReport step(double dt, std::int64_t step, bool record_timeline) = 0;
 
   virtual const Particles& particles() const = 0;
+  virtual double kernel_gamma() const = 0;  // H / h of the kernel in use
   virtual GridInfo grid_info() const = 0;
   virtual const std::vector<TaskRecord>& timeline() const = 0;
 };

@@ -67,11 +67,13 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 // Sums over the pairs (i in ci, j in cj) with x_j + shift; symmetric updates both sides. With
 // ci == cj and a zero shift this is the cell with itself (each unordered pair once). With the
 // bounds of cj, particles i out of reach of all of cj are skipped.
-template <int D, bool Symmetric>
-void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell,
-                   const Bounds<D>* far = nullptr) {
+// Curl: also sum the velocity curl (only the Balsara switch needs it).
+template <class K, bool Symmetric, bool Curl = true>
+void density_cells(const DensityView<K::dim>& p, Range ci, Range cj, const std::array<double, K::dim>& shift, bool same_cell,
+                   const Bounds<K::dim>* far = nullptr) {
+  constexpr int D = K::dim;
   using namespace physics;
-  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  constexpr double g2 = kernel_gamma<K> * kernel_gamma<K>;
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
     Vec<D> xi, vi;
     for (int d = 0; d < D; ++d) {
@@ -100,11 +102,11 @@ void density_cells(const DensityView<D>& p, Range ci, Range cj, const std::array
       Vec<D> dv;
       for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
       const double dvdx = dot<D>(dv, dx);
-      const auto curl = cross<D>(dv, dx);
-      if (r2 < Hi2) density_accumulate(si, p.m[j], density_term<D>(r, r_inv, hi_inv), dvdx, curl);
+      const auto curl = Curl ? cross<D>(dv, dx) : std::array<double, curl_components<D>>{};
+      if (r2 < Hi2) density_accumulate<D, Curl>(si, p.m[j], density_term<K>(r, r_inv, hi_inv), dvdx, curl);
       if (Symmetric && r2 < Hj2) {
         DensitySums<D> sj = p.load(j);
-        density_accumulate(sj, mi, density_term<D>(r, r_inv, 1.0 / hj), dvdx, curl);
+        density_accumulate<D, Curl>(sj, mi, density_term<K>(r, r_inv, 1.0 / hj), dvdx, curl);
         p.store(j, sj);
       }
     }
@@ -121,11 +123,12 @@ template <int D> struct NeighbourRange {
 
 // The density sums of particle i with smoothing length h over the given neighbour sub-cells
 // (x_j + shift), without i itself: what end_density() expects.
-template <int D>
-physics::DensitySums<D> density_gather(const DensityView<D>& p, std::uint32_t i, double h,
-                                       const std::vector<NeighbourRange<D>>& neighbours) {
+template <class K, bool Curl = true>
+physics::DensitySums<K::dim> density_gather(const DensityView<K::dim>& p, std::uint32_t i, double h,
+                                       const std::vector<NeighbourRange<K::dim>>& neighbours) {
+  constexpr int D = K::dim;
   using namespace physics;
-  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  constexpr double g2 = kernel_gamma<K> * kernel_gamma<K>;
   const double h_inv = 1.0 / h;
   const double H2 = g2 * h * h;
   DensitySums<D> s{};
@@ -149,8 +152,8 @@ physics::DensitySums<D> density_gather(const DensityView<D>& p, std::uint32_t i,
       const double r = std::sqrt(r2);
       Vec<D> dv;
       for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
-      density_accumulate(s, p.m[j], density_term<D>(r, detail::safe_inverse(r), h_inv), dot<D>(dv, dx),
-                         cross<D>(dv, dx));
+      density_accumulate<D, Curl>(s, p.m[j], density_term<K>(r, detail::safe_inverse(r), h_inv), dot<D>(dv, dx),
+                                  Curl ? cross<D>(dv, dx) : std::array<double, curl_components<D>>{});
     }
   }
   return s;
@@ -161,27 +164,37 @@ physics::DensitySums<D> density_gather(const DensityView<D>& p, std::uint32_t i,
 
 template <int D> struct ForceView {
   std::array<const double*, D> x, v;
-  const double *m, *h, *rho, *pterm, *c, *balsara;
+  const double *m, *h, *rho, *pterm, *c, *visc;
+  const double *u, *P;  // predicted internal energy and pressure, with conduction only
   std::array<double*, D> a;
   double *Adot, *v_sig;
 
   explicit ForceView(Particles& p)
-      : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), pterm(p.pterm.data()), c(p.c.data()),
-        balsara(p.balsara.data()), Adot(p.Adot.data()), v_sig(p.v_sig.data()) {
+      : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), pterm(p.pterm.data()), c(p.c.data()), visc(p.visc.data()),
+        u(p.u_pred.data()), P(p.P.data()), Adot(p.Adot.data()), v_sig(p.v_sig.data()) {
     for (int d = 0; d < D; ++d) {
       x[d] = p.x[d].data();
       v[d] = p.v_pred[d].data();
       a[d] = p.a[d].data();
     }
   }
-  physics::ForceSide side(std::uint32_t i) const { return {1.0 / h[i], rho[i], pterm[i], c[i], balsara[i]}; }
+  template <bool Conduction> physics::ForceSide side(std::uint32_t i) const {
+    if constexpr (Conduction) return {1.0 / h[i], rho[i], pterm[i], c[i], visc[i], u[i], P[i]};
+    else return {1.0 / h[i], rho[i], pterm[i], c[i], visc[i]};
+  }
 };
 
-template <int D, bool Symmetric>
-void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<double, D>& shift, bool same_cell,
-                 const physics::ViscosityParams& visc, const Bounds<D>* far = nullptr) {
+struct ForceParams {
+  physics::ViscosityParams viscosity;
+  double conduction_alpha = 0;
+};
+
+template <class K, bool Symmetric, bool Conduction = false>
+void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::array<double, K::dim>& shift, bool same_cell,
+                 const ForceParams& fp, const Bounds<K::dim>* far = nullptr) {
+  constexpr int D = K::dim;
   using namespace physics;
-  constexpr double g2 = kernel_gamma<D> * kernel_gamma<D>;
+  constexpr double g2 = kernel_gamma<K> * kernel_gamma<K>;
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
     Vec<D> xi, vi, ai;
     for (int d = 0; d < D; ++d) xi[d] = p.x[d][i] - shift[d];
@@ -192,7 +205,7 @@ void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<dou
       vi[d] = p.v[d][i];
       ai[d] = p.a[d][i];
     }
-    const ForceSide si = p.side(i);
+    const ForceSide si = p.template side<Conduction>(i);
     const double mi = p.m[i];
     double adot_i = p.Adot[i], vsig_i = p.v_sig[i];
     const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
@@ -209,14 +222,15 @@ void force_cells(const ForceView<D>& p, Range ci, Range cj, const std::array<dou
       const double r = std::sqrt(r2);
       Vec<D> dv;
       for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
-      const ForceTerm t = force_term<D>(r, detail::safe_inverse(r), dot<D>(dv, dx), si, p.side(j), visc);
+      const ForceTerm t = force_term<K, Conduction>(r, detail::safe_inverse(r), dot<D>(dv, dx), si,
+                                                    p.template side<Conduction>(j), fp.viscosity, fp.conduction_alpha);
       const double mj = p.m[j];
       for (int d = 0; d < D; ++d) ai[d] -= mj * t.acc * dx[d];
-      adot_i += mj * t.adot;
+      adot_i += Conduction ? mj * (t.adot + 2 * t.cond) : mj * t.adot;
       vsig_i = std::max(vsig_i, t.v_sig);
       if constexpr (Symmetric) {
         for (int d = 0; d < D; ++d) p.a[d][j] += mi * t.acc * dx[d];
-        p.Adot[j] += mi * t.adot;
+        p.Adot[j] += Conduction ? mi * (t.adot - 2 * t.cond) : mi * t.adot;
         p.v_sig[j] = std::max(p.v_sig[j], t.v_sig);
       }
     }
@@ -250,21 +264,23 @@ void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>
   }
 }
 
-template <int D>
-void density_pair_task(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const DensityView<D>& p,
-                       const PairTask<D>& task) {
+template <class K, bool Curl>
+void density_pair_task(const CellGrid<K::dim>& grid, const std::vector<Bounds<K::dim>>& bounds, const DensityView<K::dim>& p,
+                       const PairTask<K::dim>& task) {
+  constexpr int D = K::dim;
   for (const CellPair<D>& cp : task.pairs)
     for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
-      density_cells<D, true>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
+      density_cells<K, true, Curl>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
     });
 }
 
-template <int D>
-void force_pair_task(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const ForceView<D>& p,
-                     const PairTask<D>& task, const physics::ViscosityParams& visc) {
+template <class K, bool Conduction>
+void force_pair_task(const CellGrid<K::dim>& grid, const std::vector<Bounds<K::dim>>& bounds, const ForceView<K::dim>& p,
+                     const PairTask<K::dim>& task, const ForceParams& fp) {
+  constexpr int D = K::dim;
   for (const CellPair<D>& cp : task.pairs)
     for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
-      force_cells<D, true>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, visc, far);
+      force_cells<K, true, Conduction>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, fp, far);
     });
 }
 

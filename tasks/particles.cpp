@@ -3,14 +3,21 @@
 namespace sphtask::tasks {
 
 void Particles::resize(std::size_t n) {
-  for_each_field([n](const FieldInfo&, std::span<Column* const> cols) {
-    for (Column* c : cols) c->assign(n, 0.0);
+  for_each_field([n](const FieldInfo& info, std::span<Column* const> cols) {
+    for (Column* c : cols) info.optional ? c->clear() : c->assign(n, 0.0);
   });
   id.assign(n, 0);
 }
 
+void Particles::allocate_optional(std::string_view name, double value) {
+  for_each_field([&](const FieldInfo& info, std::span<Column* const> cols) {
+    if (info.optional && info.name == name) cols[0]->assign(size(), value);
+  });
+}
+
 namespace {
 template <class T> void gather(std::vector<T>& col, std::span<const std::uint32_t> order, std::vector<T>& scratch) {
+  if (col.empty()) return;  // an optional field this scheme does not use
   scratch.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = col[order[k]];
   col.swap(scratch);

@@ -20,6 +20,7 @@ struct FieldInfo {
   std::string_view name;
   FieldGroup group;
   int ncomp;
+  bool optional = false;  // allocated only by the schemes that use it (empty otherwise)
 };
 
 struct Particles {
@@ -37,9 +38,11 @@ struct Particles {
   Column rho, rho_dh, wcount, wcount_dh, div_v;
   Vector3 curl_v;
   // force inputs and outputs
-  Column pterm, c, balsara;  // f P / rho^2, sound speed, Balsara factor
+  Column pterm, c, visc;  // f P / rho^2, sound speed, viscosity coefficient alpha B
   Vector3 a;
   Column Adot, v_sig;
+  // optional: the viscosity switch's alpha; conduction's predicted u and P
+  Column alpha, u_pred, P;
 
   std::size_t size() const { return m.size(); }
 
@@ -47,8 +50,10 @@ struct Particles {
   template <class Fn> void for_each_field(Fn&& fn) { visit_fields(*this, fn); }
   template <class Fn> void for_each_field(Fn&& fn) const { visit_fields(*this, fn); }
 
-  // Every field resized to n (new entries zero).
+  // Every field but the optional ones resized to n (new entries zero).
   void resize(std::size_t n);
+  // An optional field (alpha, u_pred, P) sized like the others, filled with value.
+  void allocate_optional(std::string_view name, double value = 0);
 
   // Reorders every field (and id) so that new position k holds old position order[k].
   void permute(std::span<const std::uint32_t> order);
@@ -63,9 +68,9 @@ struct Particles {
       Col* cols[3] = {&c[0], &c[1], &c[2]};
       fn(FieldInfo{name, g, 3}, std::span<Col* const>(cols, 3));
     };
-    auto col = [&](std::string_view name, FieldGroup g, Col& c) {
+    auto col = [&](std::string_view name, FieldGroup g, Col& c, bool optional = false) {
       Col* cols[1] = {&c};
-      fn(FieldInfo{name, g, 1}, std::span<Col* const>(cols, 1));
+      fn(FieldInfo{name, g, 1, optional}, std::span<Col* const>(cols, 1));
     };
     using enum FieldGroup;
     vec("x", state, p.x);
@@ -83,10 +88,13 @@ struct Particles {
     vec("curl_v", density, p.curl_v);
     col("pterm", force, p.pterm);
     col("c", force, p.c);
-    col("balsara", force, p.balsara);
+    col("visc", force, p.visc);
     vec("a", force, p.a);
     col("Adot", force, p.Adot);
     col("v_sig", force, p.v_sig);
+    col("alpha", state, p.alpha, true);
+    col("u_pred", predicted, p.u_pred, true);
+    col("P", force, p.P, true);
   }
 };
 

@@ -24,7 +24,7 @@ ParticleArrays sod_tube_3d(int res, double gamma) {
           a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
           a.mass.push_back(mass);
           a.internal_energy.push_back(s.P / ((gamma - 1) * s.rho));
-          a.smoothing_length.push_back(Config{}.resolution_eta * s.dx);
+          a.smoothing_length.push_back(Config{}.sph.resolution_eta * s.dx);
         }
   }
   return a;

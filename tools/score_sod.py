@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""L1 errors of a Sod shock-tube snapshot against the exact Riemann solution.
+"""L1 errors of a Sod shock-tube snapshot against the exact Riemann solution
+(a thin wrapper of `tools/score.py sod`, kept for its command line and output).
 
 Reads a SWIFT-layout snapshot (/Header Time, BoxSize; /PartType0 Coordinates, Densities,
 Pressures, Velocities) and prints, for the particles with xmin <= x <= xmax,
@@ -12,65 +13,12 @@ import argparse
 import json
 import os
 import sys
-from fractions import Fraction
 
-import h5py
-import numpy as np
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from score import SOD, parse_gamma, read_snapshot, score_sod, sod_exact  # noqa: E402,F401
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "exact"))
-import riemann  # noqa: E402
-
-SOD = (1.0, 0.0, 1.0, 0.125, 0.0, 0.1)  # rhoL, uL, pL, rhoR, uR, pR
-
-
-def parse_gamma(s):
-    try:
-        g = float(Fraction(s))
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"not a number: {s!r}")
-    if g <= 1:
-        raise argparse.ArgumentTypeError(f"gamma must be > 1, got {s}")
-    return g
-
-
-def read_snapshot(path):
-    """Return dict t, box, x (N x 3), rho, P, v (N x 3), and A if Entropies is present."""
-    try:
-        with h5py.File(path, "r") as f:
-            hd, g = f["Header"].attrs, f["PartType0"]
-            d = dict(t=float(np.ravel(hd["Time"])[0]),
-                     box=np.broadcast_to(np.asarray(hd["BoxSize"], float), (3,)),
-                     x=g["Coordinates"][:], rho=g["Densities"][:], P=g["Pressures"][:],
-                     v=g["Velocities"][:])
-            if "Entropies" in g:
-                d["A"] = g["Entropies"][:]
-    except (OSError, KeyError) as e:
-        raise ValueError(f"{path}: cannot read snapshot ({e})")
-    n = len(d["rho"])
-    if d["x"].shape != (n, 3) or d["v"].shape != (n, 3) or d["P"].shape != (n,):
-        raise ValueError(f"{path}: inconsistent dataset shapes")
-    return d
-
-
-def exact(x, t, x0, gamma):
-    """Exact (rho, P, v) at positions x for the Sod problem centred at x0."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xi = (x - x0) / t if t > 0 else np.where(x < x0, -np.inf, np.inf)
-    rho, u, p = riemann.sample(xi, *SOD, gamma)
-    return rho, p, u
-
-
-def score(snap, x0=0.5, xmin=0.25, xmax=0.75, gamma=5 / 3):
-    x = snap["x"][:, 0]
-    sel = (x >= xmin) & (x <= xmax)
-    n = int(sel.sum())
-    if n == 0:
-        raise ValueError(f"no particles with {xmin} <= x <= {xmax}")
-    rho, p, u = exact(x[sel], snap["t"], x0, gamma)
-    return {"t": snap["t"], "n": n,
-            "L1_rho": float(np.mean(np.abs(snap["rho"][sel] - rho))),
-            "L1_P": float(np.mean(np.abs(snap["P"][sel] - p))),
-            "L1_v": float(np.mean(np.abs(snap["v"][sel, 0] - u)))}
+score, exact = score_sod, sod_exact  # the names this module used to define
+__all__ = ["SOD", "exact", "parse_gamma", "read_snapshot", "score"]
 
 
 def main():
@@ -85,7 +33,7 @@ def main():
     if a.xmin >= a.xmax:
         ap.error("--xmin must be smaller than --xmax")
     try:
-        r = score(read_snapshot(a.snapshot), a.x0, a.xmin, a.xmax, a.gamma)
+        r = score_sod(read_snapshot(a.snapshot), a.x0, a.xmin, a.xmax, a.gamma)
     except ValueError as e:
         sys.exit(f"score_sod.py: error: {e}")
     if a.json:

@@ -1,4 +1,4 @@
-// sphtask: run Gadget-2 SPH on an initial-conditions file (or the built-in Sod tube).
+// sphtask: run Gadget-2 SPH from a parameter file, an initial-conditions file, or the built-in Sod tube.
 // A thin user of the public API; exit codes: 0 ok, 1 internal error, 2 bad input or options,
 // 3 numerical failure at run time, 4 output could not be written.
 #include <sphtask/engine.hpp>
@@ -19,16 +19,12 @@ namespace {
 enum Exit { ok = 0, internal = 1, bad_input = 2, numerical = 3, output = 4 };
 
 struct Options {
+  std::string params;                  // parameter file (positional)
   std::string ic;
-  int threads = 0;
-  double t_end = sphtask::unlimited;
-  std::int64_t steps = -1;
-  double snapshot_dt = 0;
-  std::vector<double> snapshot_times;
-  std::string output_dir = "output";
+  std::vector<std::string> overrides;  // -P Section:key=value, applied last
+  std::vector<std::string> shorthand;  // the dedicated options below, as overrides
   int default_res = 16;
-  bool quiet = false;
-  sphtask::Config config;
+  bool quiet = false, dry_run = false;
 };
 
 // CLI11's NonNegativeNumber prints its upper bound (DBL_MAX) in full; this says what is meant.
@@ -39,25 +35,48 @@ const CLI::Validator non_negative(
     ">= 0");
 
 void add_options(CLI::App& app, Options& o) {
+  app.add_option("params", o.params, "parameter file (YAML, SWIFT-style sections)");
   // A missing or unreadable IC is reported by the reader, like every other bad file.
   app.add_option("-i,--ic", o.ic, "initial conditions (SWIFT/Gadget HDF5); none: the built-in 3D Sod tube");
-  app.add_option("-t,--threads", o.threads, "worker threads (0: all cores)")->check(non_negative);
-  app.add_option("--t-end", o.t_end, "end time (default for the built-in scene: 0.1)");
-  app.add_option("--steps", o.steps, "maximum number of steps")->check(non_negative);
-  app.add_option("--snapshot-dt", o.snapshot_dt, "time between snapshots (0: first and last only)")
-      ->check(non_negative);
-  app.add_option("--snapshot-times", o.snapshot_times, "explicit output times")->delimiter(',');
-  app.add_option("-o,--output", o.output_dir, "output directory")->capture_default_str();
-  app.add_option("--cfl", o.config.CFL_condition, "Courant factor")->capture_default_str();
-  app.add_option("--eta", o.config.resolution_eta, "resolution_eta (h = eta (m/rho)^(1/D))")->capture_default_str();
-  app.add_option("--alpha", o.config.viscosity_alpha, "artificial viscosity alpha")->capture_default_str();
-  app.add_option("--gamma", o.config.gamma, "adiabatic index")->capture_default_str();
-  app.add_option("--h-tolerance", o.config.h_tolerance, "relative tolerance of the h iteration")->capture_default_str();
-  app.add_option("--dt-min", o.config.dt_min, "stop if the time step falls below this")->capture_default_str();
-  app.add_option("--dt-max", o.config.dt_max, "largest time step");
-  app.add_option("--block-particles", o.config.block_particles, "particles per task block")->capture_default_str();
+  app.add_option("-P,--param", o.overrides, "override a parameter: -P SPH:CFL_condition=0.05 (repeatable)")
+      ->allow_extra_args(false);
+  // Shorthands for the most used parameters: each becomes an override "Section:key=value".
+  struct Shorthand {
+    const char* flags;
+    const char* key;
+    const char* help;
+    bool non_negative = false;
+  };
+  for (const Shorthand& sh : {Shorthand{"-t,--threads", "Scheduler:threads", "worker threads (0: all cores)", true},
+                              Shorthand{"--t-end", "TimeIntegration:time_end", "end time"},
+                              Shorthand{"--steps", "TimeIntegration:max_steps", "maximum number of steps", true},
+                              Shorthand{"--snapshot-dt", "Snapshots:delta_time", "time between snapshots", true},
+                              Shorthand{"-o,--output", "Snapshots:output_dir", "output directory (default: output)"},
+                              Shorthand{"--cfl", "SPH:CFL_condition", "Courant factor (0.1)"},
+                              Shorthand{"--eta", "SPH:resolution_eta", "resolution_eta, h = eta (m/rho)^(1/D) (1.2348)"},
+                              Shorthand{"--alpha", "SPH:viscosity_alpha", "artificial viscosity alpha (0.8)"},
+                              Shorthand{"--gamma", "EoS:gamma", "adiabatic index (5/3)"},
+                              Shorthand{"--kernel", "SPH:kernel", "cubic_spline | quintic_spline | wendland_c2"},
+                              Shorthand{"--viscosity", "SPH:viscosity", "constant | balsara | morris_monaghan"},
+                              Shorthand{"--h-tolerance", "SPH:h_tolerance", "tolerance of the h iteration (1e-4)"},
+                              Shorthand{"--dt-min", "TimeIntegration:dt_min", "stop below this time step (1e-10)"},
+                              Shorthand{"--dt-max", "TimeIntegration:dt_max", "largest time step"},
+                              Shorthand{"--block-particles", "Scheduler:block_particles", "particles per task block (256)"}}) {
+    const std::string key = sh.key;
+    CLI::Option* opt = app.add_option_function<std::string>(
+        sh.flags, [&o, key](const std::string& v) { o.shorthand.push_back(key + "=" + v); },
+        std::string(sh.help) + "  [" + key + "]");
+    if (sh.non_negative) opt->check(non_negative);
+  }
+  app.add_option("--snapshot-times", [&o](const std::vector<std::string>& v) {
+      std::string list = "Snapshots:output_times=[";
+      for (std::size_t k = 0; k < v.size(); ++k) list += (k ? "," : "") + v[k];
+      o.shorthand.push_back(list + "]");
+      return true;
+    }, "explicit output times  [Snapshots:output_times]")->delimiter(',');
   app.add_option("--default-res", o.default_res, "built-in scene: particles across the tube's dense side")
       ->capture_default_str();
+  app.add_flag("--dry-run", o.dry_run, "check the IC and parameters, print the graph size and memory, run nothing");
   app.add_flag("-q,--quiet", o.quiet, "no progress lines");
   app.set_version_flag("--version", std::string(sphtask::version()));
 }
@@ -112,6 +131,18 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+void print_dry_run(const std::string& source, const sphtask::DryRun& d) {
+  const sphtask::GraphStats& g = d.graph;
+  fmt::print("dry run: {}: {} particles, {}D; inputs and parameters are valid\n", source, d.particles, d.dimension);
+  fmt::print("cells {} x {} x {} in {} x {} x {} blocks, {} pair tasks per phase\n", g.cells[0], g.cells[1], g.cells[2],
+             g.blocks[0], g.blocks[1], g.blocks[2], g.pair_tasks);
+  fmt::print("graph: {} nodes, {} edges;", g.nodes, g.edges);
+  for (const auto& [kind, count] : g.nodes_per_kind) fmt::print(" {} {}", kind, count);
+  fmt::print("\npredicted memory: {:.1f} MiB ({:.0f} bytes/particle), of which particle arrays {:.1f} MiB\n",
+             d.predicted_bytes / 1048576.0, d.predicted_bytes / static_cast<double>(d.particles),
+             d.particle_bytes / 1048576.0);
+}
+
 int fail(Exit code, const std::string& message) {
   fmt::print(stderr, "sphtask: error: {}\n", message);
   return code;
@@ -135,32 +166,40 @@ int main(int argc, char** argv) {
 
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    std::optional<sphtask::ThreadAllowance> allowance;
-    if (o.threads > 0) allowance.emplace(o.threads);
-    o.config.threads = o.threads;
+    // Defaults, then the parameter file, then the shorthand options, then -P.
+    std::vector<std::string> overrides = o.shorthand;
+    overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+    sphtask::Scene scene;
+    if (!o.params.empty()) scene = sphtask::load_scene(o.params);
+    sphtask::apply_overrides(scene, overrides);
+    if (!o.ic.empty()) scene.ic_file = o.ic;
+    const bool builtin = scene.ic_file.empty();
+    if (builtin && !o.params.empty()) return fail(bad_input, o.params + ": InitialConditions:file_name is not set");
+    if (builtin && scene.plan.max_steps < 0 && !std::isfinite(scene.plan.t_end)) scene.plan.t_end = 0.1;
+    if (scene.plan.max_steps < 0 && !std::isfinite(scene.plan.t_end))
+      return fail(bad_input, "give --t-end or --steps (TimeIntegration:time_end or max_steps)");
 
-    sphtask::RunPlan plan;
-    plan.output_dir = o.output_dir;
-    plan.snapshot_dt = o.snapshot_dt;
-    plan.snapshot_times = o.snapshot_times;
-    plan.max_steps = o.steps;
-    plan.t_end = o.t_end;
-    std::string source = o.ic;
-    if (o.ic.empty()) {
-      source = fmt::format("built-in 3D Sod tube (res {})", o.default_res);
-      if (o.steps < 0 && !std::isfinite(o.t_end)) plan.t_end = 0.1;
-    } else if (o.steps < 0 && !std::isfinite(o.t_end)) {
-      return fail(bad_input, "give --t-end or --steps");
+    const int threads = scene.config.scheduler.threads;
+    std::optional<sphtask::ThreadAllowance> allowance;
+    if (threads > 0) allowance.emplace(threads);
+    const std::string source =
+        builtin ? fmt::format("built-in 3D Sod tube (res {})", o.default_res) : scene.ic_file;
+    auto arrays = [&] { return sphtask::tools::sod_tube_3d(o.default_res, scene.config.eos.gamma); };
+
+    if (o.dry_run) {
+      const sphtask::DryRun d = builtin ? sphtask::dry_run(arrays(), scene.config)
+                                        : sphtask::dry_run(scene.ic_file, scene.config);
+      print_dry_run(source, d);
+      return ok;
     }
 
-    sphtask::Engine engine = o.ic.empty()
-                                 ? sphtask::Engine::from_arrays(sphtask::tools::sod_tube_3d(o.default_res, o.config.gamma), o.config)
-                                 : sphtask::Engine::from_file(o.ic, o.config);
-    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config)
+                                     : sphtask::Engine::from_file(scene.ic_file, scene.config);
+    const int used_threads = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
     if (!o.quiet)
       fmt::print("sphtask {}: {}: {} particles, {}D, {} threads, t = {:.6g} -> {:.6g}, first dt {:.3e}\n",
-                 sphtask::version(), source, engine.size(), engine.dimension(), threads, engine.time(), plan.t_end,
-                 engine.next_dt());
+                 sphtask::version(), source, engine.size(), engine.dimension(), used_threads, engine.time(),
+                 scene.plan.t_end, engine.next_dt());
 
     Progress progress(o.quiet, engine.size());
     const sphtask::Totals start = engine.totals();
@@ -169,9 +208,9 @@ int main(int argc, char** argv) {
     observer.on_snapshot = [&](const std::string& path, double t) {
       if (!o.quiet) fmt::print("snapshot {} at t = {:.6g}\n", path, t);
     };
-    engine.run(plan, observer);
+    engine.run(scene.plan, observer, sphtask::to_yaml(scene));
     if (!o.quiet)
-      progress.summary(engine, start, threads,
+      progress.summary(engine, start, used_threads,
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return ok;
   } catch (const sphtask::input_error& e) {

@@ -26,7 +26,8 @@ namespace sphtask {
 
 std::string_view version() { return SPHTASK_VERSION_STRING; }
 
-struct Engine::Impl {
+// The engine's state and step loop; Engine::Impl is this (dry runs use it without an Engine).
+struct EngineState {
   Config config;
   int dimension = 3;
   std::array<double, 3> box{};
@@ -38,14 +39,20 @@ struct Engine::Impl {
   std::unique_ptr<tasks::HydroSolver> solver;
   mutable std::vector<double> derived;  // storage behind field("u") / field("P") views
 
-  Impl(const Config& c, io::InitialConditions ic)
+  // With initialise false only the cells and the graph are built (a dry run).
+  EngineState(const Config& c, io::InitialConditions ic, bool initialise = true)
       : config(c), dimension(ic.dimension), box(ic.box), time(ic.time),
-        arena(c.threads > 0 ? c.threads : tbb::info::default_concurrency()) {
+        arena(c.scheduler.threads > 0 ? c.scheduler.threads : tbb::info::default_concurrency()) {
     const tasks::HydroParams params = detail::hydro_params(config, dimension, box);
     const bool entropy_given = ic.entropy_given;
     guarded([&] {
-      solver = tasks::make_hydro_solver(detail::particles_from_ic(std::move(ic)), params);
-      dt_next = solver->initialise(entropy_given).dt_next;
+      try {
+        solver = tasks::make_hydro_solver(detail::particles_from_ic(std::move(ic)), params);
+      } catch (const std::invalid_argument& e) {
+        throw input_error(e.what());
+      }
+      if (initialise) dt_next = solver->initialise(entropy_given).dt_next;
+      else solver->prepare();
     });
   }
 
@@ -67,7 +74,7 @@ struct Engine::Impl {
   StepInfo step(double t_limit) {
     const double room = t_limit - time;
     if (!(room > 0)) throw error(fmt::format("step requested past the time limit {} (time is {})", t_limit, time));
-    double dt = std::min({dt_next, config.dt_max, room});
+    double dt = std::min({dt_next, config.time_integration.dt_max, room});
     // Close enough to the limit (relative round-off): land on it exactly.
     const bool to_limit = dt >= room * (1 - 1e-12);
     if (to_limit) dt = room;
@@ -80,15 +87,15 @@ struct Engine::Impl {
     ++steps;
     time = to_limit ? t_limit : time + dt;
     dt_next = rep.dt_next;
-    if (dt_next < config.dt_min)
+    if (dt_next < config.time_integration.dt_min)
       throw physics_error(fmt::format(
           "step {}: time step collapse: dt = {:.3e} is below TimeIntegration:dt_min = {:.3e}, set by particle ID {}",
-          steps, dt_next, config.dt_min, rep.dt_limiter_id));
+          steps, dt_next, config.time_integration.dt_min, rep.dt_limiter_id));
     return {steps, time, dt, wall, particles().size(), rep.sorted, rep.ghost_iterations, rep.h_capped};
   }
 
   void write_snapshot(const std::string& path) const {
-    detail::write_snapshot(path, {particles(), config, dimension, box, time});
+    detail::write_snapshot(path, {particles(), config, dimension, box, time, solver->kernel_gamma()});
   }
 };
 
@@ -101,6 +108,19 @@ void check_output_dir(const std::string& dir) {
   const std::string probe = dir + "/.sphtask_write_test";
   if (!std::ofstream(probe)) throw output_error(fmt::format("{}: the output directory is not writable", dir));
   std::filesystem::remove(probe, ec);
+}
+
+// Written whole under a temporary name, then renamed, like the snapshots.
+void write_text_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw output_error(fmt::format("{}: cannot write", tmp));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw output_error(fmt::format("{}: cannot write: {}", path, ec.message()));
 }
 
 // A new run replaces the snapshots an earlier run left under the same name, so that the last
@@ -116,6 +136,10 @@ void remove_old_snapshots(const std::string& dir, const std::string& basename) {
   }
 }
 }  // namespace
+
+struct Engine::Impl : EngineState {
+  using EngineState::EngineState;
+};
 
 Engine::Engine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Engine::~Engine() = default;
@@ -140,7 +164,7 @@ int Engine::dimension() const { return impl_->dimension; }
 std::size_t Engine::size() const { return impl_->particles().size(); }
 double Engine::time() const { return impl_->time; }
 std::int64_t Engine::steps() const { return impl_->steps; }
-double Engine::next_dt() const { return std::min(impl_->dt_next, impl_->config.dt_max); }
+double Engine::next_dt() const { return std::min(impl_->dt_next, impl_->config.time_integration.dt_max); }
 const Config& Engine::config() const { return impl_->config; }
 
 StepInfo Engine::step(double t_limit) { return impl_->step(t_limit); }
@@ -153,7 +177,7 @@ void Engine::run_until(double t_end, const std::function<void(const StepInfo&)>&
   }
 }
 
-void Engine::run(const RunPlan& plan, const RunObserver& observer) {
+void Engine::run(const RunPlan& plan, const RunObserver& observer, const std::string& used_parameters) {
   if (plan.max_steps < 0 && !std::isfinite(plan.t_end)) throw input_error("run: give an end time or a step count");
   if (plan.t_end <= impl_->time)
     throw input_error(fmt::format("run: end time {} is not after the initial time {}", plan.t_end, impl_->time));
@@ -172,6 +196,7 @@ void Engine::run(const RunPlan& plan, const RunObserver& observer) {
 
   check_output_dir(plan.output_dir);
   remove_old_snapshots(plan.output_dir, plan.basename);
+  if (!used_parameters.empty()) write_text_file(plan.output_dir + "/used_parameters.yml", used_parameters);
   int index = 0;
   double last_written = -unlimited;
   auto snapshot = [&] {
@@ -201,7 +226,7 @@ FieldView Engine::field(std::string_view name) const {
   if (name == "u" || name == "P") {
     auto& out = impl_->derived;
     out.resize(n);
-    const double g = impl_->config.gamma;
+    const double g = impl_->config.eos.gamma;
     for (std::size_t i = 0; i < n; ++i)
       out[i] = name == "u" ? physics::internal_energy_from_entropy(p.A[i], p.rho[i], g)
                            : physics::pressure_from_entropy(p.A[i], p.rho[i], g);
@@ -243,7 +268,7 @@ Totals Engine::totals() const {
     t.mass += p.m[i];
     t.kinetic += 0.5 * p.m[i] * v2;
     t.momentum_scale += p.m[i] * std::sqrt(v2);
-    t.thermal += p.m[i] * physics::internal_energy_from_entropy(p.A[i], p.rho[i], impl_->config.gamma);
+    t.thermal += p.m[i] * physics::internal_energy_from_entropy(p.A[i], p.rho[i], impl_->config.eos.gamma);
   }
   return t;
 }
@@ -259,8 +284,8 @@ std::vector<TaskRecord> Engine::timeline() const {
   return out;
 }
 
-GraphStats Engine::graph_stats() const {
-  const tasks::GridInfo g = impl_->solver->grid_info();
+namespace {
+GraphStats graph_stats_of(const tasks::GridInfo& g) {
   GraphStats s;
   s.cells = g.cells;
   s.blocks = g.blocks;
@@ -273,6 +298,40 @@ GraphStats Engine::graph_stats() const {
     s.nodes_per_kind.emplace_back(tasks::task_kind_name(static_cast<tasks::TaskKind>(k)), g.graph.nodes[k]);
   return s;
 }
+
+DryRun dry_run_of(std::unique_ptr<EngineState> impl) {
+  DryRun d;
+  const tasks::Particles& p = impl->particles();
+  d.particles = p.size();
+  d.dimension = impl->dimension;
+  const tasks::GridInfo g = impl->solver->grid_info();
+  d.graph = graph_stats_of(g);
+  d.particle_bytes = p.bytes();
+  // Per node and edge of a oneTBB continue_node graph, measured here on Debian 12's oneTBB 2021.8
+  // (about 300 and 50 bytes); per sub-cell box and range; the sort's key, order and scratch column.
+  const std::size_t cells = static_cast<std::size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
+  const std::size_t subcells = cells << d.dimension;
+  d.predicted_bytes = d.particle_bytes + g.graph_nodes * 300 + g.graph.edges * 50 +
+                      subcells * (sizeof(double) * (2 * d.dimension + 1) + 4) + d.particles * 24;
+  return d;
+}
+}  // namespace
+
+DryRun dry_run(const std::string& ic_path, const Config& config) {
+  io::InitialConditions ic;
+  try {
+    ic = io::read_ic(ic_path);
+  } catch (const io::InputError& e) {
+    throw input_error(e.what());
+  }
+  return dry_run_of(std::make_unique<EngineState>(config, std::move(ic), false));
+}
+
+DryRun dry_run(const ParticleArrays& arrays, const Config& config) {
+  return dry_run_of(std::make_unique<EngineState>(config, detail::ic_from_arrays(arrays), false));
+}
+
+GraphStats Engine::graph_stats() const { return graph_stats_of(impl_->solver->grid_info()); }
 
 MemoryStats Engine::memory() const {
   rusage usage{};

@@ -45,7 +45,7 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& a) {
     // A first guess, eta times the mean spacing; the density pass iterates from there.
     double volume = 1;
     for (int d = 0; d < a.dimension; ++d) volume *= a.box[d];
-    ic.h.assign(n, Config{}.resolution_eta * std::pow(volume / static_cast<double>(n), 1.0 / a.dimension));
+    ic.h.assign(n, Config{}.sph.resolution_eta * std::pow(volume / static_cast<double>(n), 1.0 / a.dimension));
   }
   try {
     io::validate(ic, io::array_field_names);
@@ -73,35 +73,80 @@ tasks::Particles particles_from_ic(io::InitialConditions ic) {
 
 tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array<double, 3>& box) {
   auto check = [](bool ok, std::string_view key, double value, std::string_view rule) {
-    if (!ok) throw input_error(fmt::format("setting {} = {} must be {}", key, value, rule));
+    if (!ok) throw input_error(fmt::format("{} = {} must be {}", key, value, rule));
   };
-  check(c.gamma > 1, "SPH:gamma", c.gamma, "> 1");
-  check(c.resolution_eta > 0, "SPH:resolution_eta", c.resolution_eta, "> 0");
-  check(c.h_tolerance > 0 && c.h_tolerance < 0.1, "SPH:h_tolerance", c.h_tolerance, "in (0, 0.1)");
-  check(c.max_ghost_iterations >= 1, "SPH:max_ghost_iterations", c.max_ghost_iterations, ">= 1");
-  check(c.h_max > 0, "SPH:h_max", c.h_max, "> 0");
-  check(c.viscosity_alpha >= 0, "SPH:viscosity_alpha", c.viscosity_alpha, ">= 0");
-  check(c.viscosity_beta >= 0, "SPH:viscosity_beta", c.viscosity_beta, ">= 0");
-  check(c.CFL_condition > 0 && c.CFL_condition <= 1, "SPH:CFL_condition", c.CFL_condition, "in (0, 1]");
-  check(c.max_volume_change > 1, "SPH:max_volume_change", c.max_volume_change, "> 1");
-  check(c.dt_min >= 0, "TimeIntegration:dt_min", c.dt_min, ">= 0");
-  check(c.dt_max > 0, "TimeIntegration:dt_max", c.dt_max, "> 0");
-  check(c.dt_max >= c.dt_min, "TimeIntegration:dt_max", c.dt_max, ">= dt_min");
-  check(c.threads >= 0, "Scheduler:threads", c.threads, ">= 0 (0: all cores)");
-  check(c.block_particles >= 1, "Scheduler:block_particles", c.block_particles, ">= 1");
+  const Config::SPH& sph = c.sph;
+  check(c.eos.gamma > 1, "EoS:gamma", c.eos.gamma, "> 1");
+  check(sph.resolution_eta > 0, "SPH:resolution_eta", sph.resolution_eta, "> 0");
+  check(sph.h_tolerance > 0 && sph.h_tolerance < 0.1, "SPH:h_tolerance", sph.h_tolerance, "in (0, 0.1)");
+  check(sph.max_ghost_iterations >= 1, "SPH:max_ghost_iterations", sph.max_ghost_iterations, ">= 1");
+  check(sph.h_max > 0, "SPH:h_max", sph.h_max, "> 0");
+  check(sph.CFL_condition > 0 && sph.CFL_condition <= 1, "SPH:CFL_condition", sph.CFL_condition, "in (0, 1]");
+  check(sph.max_volume_change > 1, "SPH:max_volume_change", sph.max_volume_change, "> 1");
+  check(sph.viscosity_alpha >= 0, "SPH:viscosity_alpha", sph.viscosity_alpha, ">= 0");
+  check(sph.viscosity_alpha_min >= 0, "SPH:viscosity_alpha_min", sph.viscosity_alpha_min, ">= 0");
+  check(sph.viscosity_alpha_max >= sph.viscosity_alpha_min, "SPH:viscosity_alpha_max", sph.viscosity_alpha_max,
+        ">= SPH:viscosity_alpha_min");
+  check(sph.viscosity_decay_length > 0, "SPH:viscosity_decay_length", sph.viscosity_decay_length, "> 0");
+  check(sph.viscosity_beta >= 0, "SPH:viscosity_beta", sph.viscosity_beta, ">= 0");
+  check(sph.conduction_alpha >= 0, "SPH:conduction_alpha", sph.conduction_alpha, ">= 0");
+  const Config::TimeIntegration& ti = c.time_integration;
+  check(ti.dt_min >= 0, "TimeIntegration:dt_min", ti.dt_min, ">= 0");
+  check(ti.dt_max > 0 && ti.dt_max >= ti.dt_min, "TimeIntegration:dt_max", ti.dt_max, "> 0 and >= dt_min");
+  check(c.scheduler.threads >= 0, "Scheduler:threads", c.scheduler.threads, ">= 0 (0: all cores)");
+  check(c.scheduler.block_particles >= 1, "Scheduler:block_particles", c.scheduler.block_particles, ">= 1");
+
+  auto choice = [](std::string_view key, const std::string& value, auto... options) {
+    for (auto [name, result] : {options...})
+      if (value == name) return result;
+    std::string names;
+    for (auto [name, result] : {options...}) names += fmt::format("{}{}", names.empty() ? "" : ", ", name);
+    throw input_error(fmt::format("{} = '{}' is not one of: {}", key, value, names));
+  };
+  using K = tasks::KernelType;
+  using V = tasks::ViscosityModel;
+  using P = physics::ExternalPotential::Type;
+  using KC = std::pair<std::string_view, K>;
+  using VC = std::pair<std::string_view, V>;
+  using PC = std::pair<std::string_view, P>;
 
   tasks::HydroParams p;
   p.dimension = dimension;
   p.box = box;
-  p.gamma = c.gamma;
-  p.eta = c.resolution_eta;
-  p.h_tolerance = c.h_tolerance;
-  p.max_ghost_iterations = c.max_ghost_iterations;
-  p.h_max = c.h_max;
-  p.cfl = c.CFL_condition;
-  p.max_volume_change = c.max_volume_change;
-  p.viscosity = {c.viscosity_alpha, c.viscosity_beta};
-  p.block_particles = c.block_particles;
+  p.kernel = choice("SPH:kernel", sph.kernel, KC{"cubic_spline", K::cubic_spline},
+                    KC{"quintic_spline", K::quintic_spline}, KC{"wendland_c2", K::wendland_c2});
+  if (p.kernel == K::wendland_c2 && dimension == 1)
+    throw input_error("SPH:kernel = 'wendland_c2' is defined for 2D and 3D only (the IC is 1D)");
+  p.gamma = c.eos.gamma;
+  p.eta = sph.resolution_eta;
+  p.h_tolerance = sph.h_tolerance;
+  p.max_ghost_iterations = sph.max_ghost_iterations;
+  p.h_max = sph.h_max;
+  p.cfl = sph.CFL_condition;
+  p.max_volume_change = sph.max_volume_change;
+  p.viscosity = choice("SPH:viscosity", sph.viscosity, VC{"constant", V::constant}, VC{"balsara", V::balsara},
+                       VC{"morris_monaghan", V::morris_monaghan});
+  p.alpha = sph.viscosity_alpha;
+  p.alpha_switch = {sph.viscosity_alpha_min, sph.viscosity_alpha_max, sph.viscosity_decay_length};
+  p.viscosity_params = {sph.viscosity_beta};
+  p.conduction_alpha = sph.conduction_alpha;
+  p.periodic = c.initial_conditions.periodic;
+
+  const Config::ExternalPotential& ep = c.external_potential;
+  p.potential.type = choice("ExternalPotential:type", ep.type, PC{"none", P::none}, PC{"constant", P::constant},
+                            PC{"point_mass", P::point_mass});
+  p.potential.acceleration = ep.acceleration;
+  p.potential.position = ep.position;
+  p.potential.mass = ep.mass;
+  p.potential.softening = ep.softening;
+  p.potential.G = ep.G;
+  p.potential.timestep_mult = ep.timestep_mult;
+  if (p.potential.type == P::point_mass) {
+    check(ep.mass > 0, "ExternalPotential:mass", ep.mass, "> 0");
+    check(ep.softening >= 0, "ExternalPotential:softening", ep.softening, ">= 0");
+    check(ep.timestep_mult > 0, "ExternalPotential:timestep_mult", ep.timestep_mult, "> 0");
+  }
+  p.block_particles = c.scheduler.block_particles;
   return p;
 }
 

@@ -14,7 +14,10 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& arrays);
 // The particle store of a validated IC; u (or A when the IC holds entropies) goes into A.
 tasks::Particles particles_from_ic(io::InitialConditions ic);
 
-// Throws input_error for settings outside their range.
+// Throws input_error, naming the parameter, for settings outside their range.
 tasks::HydroParams hydro_params(const Config& config, int dimension, const std::array<double, 3>& box);
+
+// Every parameter as "Section:key" and its YAML text (parameters.cpp).
+std::vector<std::pair<std::string, std::string>> parameter_values(const Scene& scene);
 
 }  // namespace sphtask::detail

@@ -7,24 +7,20 @@
 
 #include "io/error.hpp"
 #include "io/snapshot_writer.hpp"
+#include "particle_setup.hpp"
 #include "tasks/physics/eos.hpp"
-#include "tasks/physics/kernel.hpp"
 
 namespace sphtask::detail {
 
 namespace {
 
-double support_ratio(int dimension) {
-  using physics::kernel_gamma;
-  return dimension == 1 ? kernel_gamma<1> : dimension == 2 ? kernel_gamma<2> : kernel_gamma<3>;
-}
-
-std::vector<io::Attribute> hydro_scheme(const Config& c, int dimension) {
-  const double g = support_ratio(dimension);
+std::vector<io::Attribute> hydro_scheme(const Config& config, int dimension, double gamma_K) {
+  const Config::SPH& c = config.sph;
+  const double g = gamma_K;
   const double unit_ball = dimension == 1 ? 2.0 : dimension == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
   return {
       {"Scheme", 0, "Gadget-2 version of SPH (Springel 2005)"},
-      {"Kernel function", 0, "Cubic spline (M4)"},
+      {"Kernel function", 0, c.kernel},
       {"Smoothing length convention", 0,
        "SWIFT (Dehnen & Aly 2012): kernel support H = gamma_K h, h = eta (m/rho)^(1/D)"},
       {"Kernel gamma", g, ""},
@@ -32,10 +28,14 @@ std::vector<io::Attribute> hydro_scheme(const Config& c, int dimension) {
       {"Kernel target N_ngb", unit_ball * std::pow(g * c.resolution_eta, dimension), ""},
       {"Smoothing length tolerance", c.h_tolerance, ""},
       {"Max ghost iterations", static_cast<double>(c.max_ghost_iterations), ""},
-      {"Adiabatic index", c.gamma, ""},
-      {"Viscosity Model", 0, "Monaghan (1997) signal velocity with Balsara (1995) switch"},
+      {"Adiabatic index", config.eos.gamma, ""},
+      {"Viscosity Model", 0,
+       c.viscosity == "constant"    ? "Monaghan (1997) signal velocity, constant alpha"
+       : c.viscosity == "balsara"   ? "Monaghan (1997) signal velocity with Balsara (1995) switch"
+                                    : "Monaghan (1997) signal velocity, Morris & Monaghan (1997) alpha, Balsara (1995)"},
       {"Alpha viscosity", c.viscosity_alpha, ""},
       {"Beta viscosity", c.viscosity_beta, ""},
+      {"Conduction alpha", c.conduction_alpha, ""},
       {"CFL parameter", c.CFL_condition, ""},
       {"Volume max change time-step", c.max_volume_change, ""},
       {"Dimension", static_cast<double>(dimension), ""},
@@ -44,14 +44,9 @@ std::vector<io::Attribute> hydro_scheme(const Config& c, int dimension) {
 }
 
 std::vector<io::Attribute> parameters(const Config& c) {
-  auto num = [](std::string key, double v) { return io::Attribute{std::move(key), 0, fmt::format("{}", v)}; };
-  return {num("SPH:resolution_eta", c.resolution_eta),     num("SPH:h_tolerance", c.h_tolerance),
-          num("SPH:max_ghost_iterations", c.max_ghost_iterations), num("SPH:h_max", c.h_max),
-          num("SPH:viscosity_alpha", c.viscosity_alpha),   num("SPH:viscosity_beta", c.viscosity_beta),
-          num("SPH:CFL_condition", c.CFL_condition),       num("SPH:max_volume_change", c.max_volume_change),
-          num("SPH:gamma", c.gamma),                       num("TimeIntegration:dt_min", c.dt_min),
-          num("TimeIntegration:dt_max", c.dt_max),         num("Scheduler:threads", c.threads),
-          num("Scheduler:block_particles", c.block_particles)};
+  std::vector<io::Attribute> out;
+  for (auto& [key, value] : parameter_values(Scene{c, {}, {}})) out.push_back({key, 0, value});
+  return out;
 }
 
 }  // namespace
@@ -59,14 +54,14 @@ std::vector<io::Attribute> parameters(const Config& c) {
 void write_snapshot(const std::string& path, const SnapshotState& s) {
   const tasks::Particles& p = s.particles;
   const std::size_t n = p.size();
-  const double gamma = s.config.gamma;
+  const double gamma = s.config.eos.gamma;
 
   // Positions wrapped into the box (drifts do not wrap between re-sorts); u and P from the
   // full-step entropy.
   std::array<std::vector<double>, 3> x;
   for (int d = 0; d < 3; ++d) {
     x[d] = p.x[d];
-    if (d < s.dimension)
+    if (d < s.dimension && s.config.initial_conditions.periodic)
       for (double& xi : x[d]) {
         xi -= s.box[d] * std::floor(xi / s.box[d]);
         if (xi >= s.box[d]) xi = 0;
@@ -102,10 +97,10 @@ void write_snapshot(const std::string& path, const SnapshotState& s) {
   h.dimension = s.dimension;
   h.box = s.box;
   h.time = s.time;
-  h.periodic = true;
+  h.periodic = s.config.initial_conditions.periodic;
   h.n = n;
   h.code_version = std::string(version());
-  h.hydro_scheme = hydro_scheme(s.config, s.dimension);
+  h.hydro_scheme = hydro_scheme(s.config, s.dimension, s.kernel_gamma);
   h.parameters = parameters(s.config);
   try {
     io::write_snapshot(path, h, fields);

@@ -15,6 +15,7 @@ struct SnapshotState {
   int dimension;
   std::array<double, 3> box;
   double time;
+  double kernel_gamma;  // H / h of the kernel in use
 };
 
 void write_snapshot(const std::string& path, const SnapshotState& state);

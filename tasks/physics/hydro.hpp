@@ -53,15 +53,15 @@ struct DensityTerm {
   double dw_r;      // w_hat'(u) / r
 };
 
-template <int D> inline DensityTerm density_term(double r, double r_inv, double h_inv) {
+template <class K> inline DensityTerm density_term(double r, double r_inv, double h_inv) {
   const double u = r * h_inv;
-  const KernelValue k = kernel<D>(u);
-  return {k.w, -(D * k.w + u * k.dw_du), k.dw_du * r_inv};
+  const KernelValue k = kernel<K>(u);
+  return {k.w, -(K::dim * k.w + u * k.dw_du), k.dw_du * r_inv};
 }
 
 // Adds a neighbour of mass m_j with kernel term t to the sums. dvdx = dv.dx and
 // curl = dv x dx are the same for both particles of a pair (both factors flip sign).
-template <int D>
+template <int D, bool Curl = true>
 inline void density_accumulate(DensitySums<D>& s, double m_j, const DensityTerm& t, double dvdx,
                                const std::array<double, curl_components<D>>& curl) {
   s.rho += m_j * t.w;
@@ -70,18 +70,21 @@ inline void density_accumulate(DensitySums<D>& s, double m_j, const DensityTerm&
   s.wcount_dh += t.w_dh;
   const double f = m_j * t.dw_r;
   s.div_v -= f * dvdx;
-  for (int k = 0; k < curl_components<D>; ++k) s.curl_v[k] += f * curl[k];
+  if constexpr (Curl)
+    for (int k = 0; k < curl_components<D>; ++k) s.curl_v[k] += f * curl[k];
 }
 
 // Adds the particle's own contribution and the missing powers of h (SWIFT's hydro_end_density).
-template <int D> inline DensitySums<D> end_density(DensitySums<D> s, double m, double h) {
+template <class K> inline DensitySums<K::dim> end_density(DensitySums<K::dim> s, double m, double h) {
+  constexpr int D = K::dim;
+  constexpr double root = kernel_root<K>;
   const double h_inv = 1.0 / h;
   const double h_inv_d = ipow<D>(h_inv);
   const double h_inv_d1 = h_inv_d * h_inv;
-  s.rho = (s.rho + m * kernel_root<D>)*h_inv_d;
-  s.rho_dh = (s.rho_dh - D * m * kernel_root<D>)*h_inv_d1;
-  s.wcount = (s.wcount + kernel_root<D>)*h_inv_d;
-  s.wcount_dh = (s.wcount_dh - D * kernel_root<D>)*h_inv_d1;
+  s.rho = (s.rho + m * root) * h_inv_d;
+  s.rho_dh = (s.rho_dh - D * m * root) * h_inv_d1;
+  s.wcount = (s.wcount + root) * h_inv_d;
+  s.wcount_dh = (s.wcount_dh - D * root) * h_inv_d1;
   const double f = h_inv_d1 / s.rho;
   s.div_v *= f;
   for (auto& c : s.curl_v) c *= f;
@@ -136,13 +139,20 @@ inline HStep h_iteration_step(const DensitySums<D>& s, double h, HBracket& brack
 // Force preparation (in the ghost, SWIFT's hydro_prepare_force).
 
 struct ForceInputs {
-  double pterm;    // f_i P_i / rho_i^2 with the grad-h factor f_i (SH02 eq. 8)
-  double c;        // sound speed
-  double balsara;  // Balsara (1995) switch B_i
+  double pterm;  // f_i P_i / rho_i^2 with the grad-h factor f_i (SH02 eq. 8)
+  double c;      // sound speed
+  double P;      // pressure
+  double visc;   // viscosity coefficient alpha_i B_i (B_i = 1 without the Balsara switch)
 };
 
+// Balsara (1995) switch: 1 in compression, ~0 in pure shear.
+inline double balsara_factor(double abs_div, double abs_curl, double c, double h) {
+  return abs_div / (abs_div + abs_curl + 1e-4 * c / h);
+}
+
 template <int D>
-inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, double gamma) {
+inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, double gamma, double alpha,
+                                 bool balsara) {
   const double rho = s.rho;
   const double P = pressure_from_entropy(A, rho, gamma);
   const double c = sound_speed(P, rho, gamma);
@@ -150,52 +160,71 @@ inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, do
   // would blow up (irregular particle sets, mostly in 1D); fall back to f = 1 there.
   const double dlogrho_dlogh = h * s.rho_dh / (D * rho);
   const double f = dlogrho_dlogh > -0.9 ? 1.0 / (1.0 + dlogrho_dlogh) : 1.0;
-  double curl2 = 0;
-  for (double w : s.curl_v) curl2 += w * w;
-  const double abs_div = std::fabs(s.div_v);
-  const double balsara = abs_div / (abs_div + std::sqrt(curl2) + 1e-4 * c / h);
-  return {f * P / (rho * rho), c, balsara};
+  double visc = alpha;
+  if (balsara) {
+    double curl2 = 0;
+    for (double w : s.curl_v) curl2 += w * w;
+    visc *= balsara_factor(std::fabs(s.div_v), std::sqrt(curl2), c, h);
+  }
+  return {f * P / (rho * rho), c, P, visc};
+}
+
+// Time-dependent viscosity (Morris & Monaghan 1997, with Rosswog et al. 2000's source):
+// d alpha/dt = -(alpha - alpha_min) / tau + max(-div v, 0) (alpha_max - alpha), tau = h / (l c).
+struct ViscositySwitch {
+  double alpha_min = 0.1, alpha_max = 2.0, decay_length = 0.2;
+};
+
+inline double alpha_rate(double alpha, double div_v, double h, double c, const ViscositySwitch& sw) {
+  return -(alpha - sw.alpha_min) * sw.decay_length * c / h + std::max(-div_v, 0.0) * (sw.alpha_max - alpha);
 }
 
 // ---------------------------------------------------------------------------------------------
 // The pairwise force: pressure with grad-h terms (SH02 eq. 7; S05 eq. 7) plus the
 // signal-velocity artificial viscosity (Monaghan 1997; S05 eqs. 9-10) with the mean of the two
-// Balsara factors, and the viscous entropy production (S05 eq. 11).
+// viscosity coefficients, the viscous entropy production (S05 eq. 11) and, optionally,
+// artificial conduction of internal energy (Price 2008, eq. 28, with v_sig^u = sqrt(|dP|/rho)).
 
 struct ForceSide {
-  double h_inv, rho, pterm, c, balsara;
+  double h_inv, rho, pterm, c, visc;
+  double u = 0, P = 0;  // read only with conduction
 };
 
 struct ForceTerm {
-  double acc;   // a_i -= m_j acc dx,  a_j += m_i acc dx
-  double adot;  // Adot_i += m_j adot, Adot_j += m_i adot (before end_force's factor)
-  double v_sig; // signal velocity of the pair
+  double acc;    // a_i -= m_j acc dx,  a_j += m_i acc dx
+  double adot;   // viscous heating:  Adot_i += m_j adot, Adot_j += m_i adot (before end_force)
+  double cond;   // conduction: Adot_i += 2 m_j cond, Adot_j -= 2 m_i cond (end_force halves it)
+  double v_sig;  // signal velocity of the pair
 };
 
 struct ViscosityParams {
-  double alpha = 0.8;
   double beta = 3.0;
 };
 
-template <int D>
+template <class K, bool Conduction = false>
 inline ForceTerm force_term(double r, double r_inv, double dvdx, const ForceSide& i, const ForceSide& j,
-                            const ViscosityParams& visc) {
-  const double hi_inv_d1 = ipow<D + 1>(i.h_inv);
-  const double hj_inv_d1 = ipow<D + 1>(j.h_inv);
-  const double wi_dr = hi_inv_d1 * kernel<D>(r * i.h_inv).dw_du;
-  const double wj_dr = hj_inv_d1 * kernel<D>(r * j.h_inv).dw_du;
+                            const ViscosityParams& visc, double conduction_alpha = 0) {
+  constexpr int D = K::dim;
+  const double wi_dr = ipow<D + 1>(i.h_inv) * kernel<K>(r * i.h_inv).dw_du;
+  const double wj_dr = ipow<D + 1>(j.h_inv) * kernel<K>(r * j.h_inv).dw_du;
 
   const double mu = std::min(dvdx, 0.0) * r_inv;  // <= 0 for approaching particles
   const double v_sig = i.c + j.c - visc.beta * mu;
   const double rho_ij = 0.5 * (i.rho + j.rho);
-  const double Pi = -0.25 * visc.alpha * v_sig * mu * (i.balsara + j.balsara) / rho_ij;
+  const double Pi = -0.25 * v_sig * mu * (i.visc + j.visc) / rho_ij;
 
   const double visc_term = 0.5 * Pi * (wi_dr + wj_dr) * r_inv;
   const double sph_term = (i.pterm * wi_dr + j.pterm * wj_dr) * r_inv;
-  return {visc_term + sph_term, visc_term * dvdx, v_sig};
+  double cond = 0;
+  if constexpr (Conduction) {
+    const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
+    cond = conduction_alpha * v_u * (i.u - j.u) / rho_ij * 0.5 * (wi_dr + wj_dr);
+  }
+  return {visc_term + sph_term, visc_term * dvdx, cond, v_sig};
 }
 
-// dA_i/dt = (gamma-1) / (2 rho_i^(gamma-1)) * sum_j m_j Pi_ij v_ij . grad W_bar (S05 eq. 11).
+// dA_i/dt = (gamma-1) / (2 rho_i^(gamma-1)) * sum_j m_j Pi_ij v_ij . grad W_bar (S05 eq. 11);
+// conduction's du/dt enters doubled, so the same factor turns it into (gamma-1)/rho^(gamma-1) du/dt.
 inline double end_force_entropy_rate(double adot_sum, double rho, double gamma) {
   return 0.5 * (gamma - 1.0) * adot_sum / std::pow(rho, gamma - 1.0);
 }
@@ -204,9 +233,9 @@ inline double end_force_entropy_rate(double adot_sum, double rho, double gamma) 
 // Time step: the signal-velocity Courant condition in SWIFT's form (S05 eq. 16 with H = gamma_K h)
 // and SWIFT's limit on the change of the kernel volume per step, from dh/dt = h div v / D.
 
-template <int D>
+template <class K>
 inline double timestep(double h, double v_sig, double div_v, double cfl, double max_volume_change) {
-  const double dt_cfl = 2.0 * kernel_gamma<D> * cfl * h / v_sig;
+  const double dt_cfl = 2.0 * kernel_gamma<K> * cfl * h / v_sig;
   const double dt_volume = div_v != 0 ? std::fabs(std::log(max_volume_change) / div_v)
                                       : std::numeric_limits<double>::infinity();
   return std::min(dt_cfl, dt_volume);

@@ -14,8 +14,8 @@ double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1
 
 TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-12 over 50 steps") {
   Config c;
-  c.threads = 2;
-  c.block_particles = 64;
+  c.scheduler.threads = 2;
+  c.scheduler.block_particles = 64;
   Engine e = Engine::from_arrays(test::periodic_box(12, 0.5, false, 0.3), c);
   const Totals before = e.totals();
   double worst = 0;
@@ -37,8 +37,8 @@ TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-1
 
 TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 100 steps") {
   Config c;
-  c.threads = 2;
-  c.block_particles = 64;
+  c.scheduler.threads = 2;
+  c.scheduler.block_particles = 64;
   Engine e = Engine::from_arrays(test::periodic_box(12, 0.1, true, 0.0), c);
   auto energy = [&] {
     const Totals t = e.totals();

@@ -18,8 +18,8 @@ struct Run {
 
 Run run(int threads, const std::filesystem::path& dir) {
   Config c;
-  c.threads = threads;
-  c.block_particles = 48;  // many small tasks: plenty of interleaving between threads
+  c.scheduler.threads = threads;
+  c.scheduler.block_particles = 48;  // many small tasks: plenty of interleaving between threads
   Engine e = Engine::from_arrays(test::periodic_box(16, 0.5, false, 0.3), c);
   for (int s = 0; s < 19; ++s) e.step();
   e.record_timeline(true);

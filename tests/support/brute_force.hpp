@@ -9,9 +9,10 @@
 namespace sphtask::test {
 
 // Calls f(i, j, dx) for every i, j and image of j within the largest support of the pair.
-template <int D, class F>
+template <class K, class F>
 void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>& box, F&& f) {
   using namespace physics;
+  constexpr int D = K::dim;
   const std::size_t n = p.size();
   constexpr int images = D == 1 ? 3 : D == 2 ? 9 : 27;
   for (std::size_t i = 0; i < n; ++i)
@@ -28,22 +29,22 @@ void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>&
         }
         if (self) continue;
         const double r2 = dot<D>(dx, dx);
-        const double H = kernel_gamma<D> * std::max(p.h[i], p.h[j]);
+        const double H = kernel_gamma<K> * std::max(p.h[i], p.h[j]);
         if (r2 < H * H) f(i, j, dx, r2);
       }
 }
 
-template <int D>
+template <class K, int D = K::dim>
 std::vector<physics::DensitySums<D>> density_brute(const tasks::Particles& p, const std::array<double, 3>& box) {
   using namespace physics;
   std::vector<DensitySums<D>> s(p.size());
-  for_each_pair_brute<D>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
-    const double H = kernel_gamma<D> * p.h[i];
+  for_each_pair_brute<K>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
+    const double H = kernel_gamma<K> * p.h[i];
     if (r2 >= H * H) return;
     Vec<D> dv;
     for (int d = 0; d < D; ++d) dv[d] = p.v_pred[d][i] - p.v_pred[d][j];
     const double r = std::sqrt(r2);
-    density_accumulate(s[i], p.m[j], density_term<D>(r, r > 0 ? 1 / r : 0, 1 / p.h[i]), dot<D>(dv, dx),
+    density_accumulate(s[i], p.m[j], density_term<K>(r, r > 0 ? 1 / r : 0, 1 / p.h[i]), dot<D>(dv, dx),
                        cross<D>(dv, dx));
   });
   return s;
@@ -54,19 +55,28 @@ struct ForceSums {
   double adot = 0, v_sig = 0;
 };
 
-template <int D>
+template <class K, bool Conduction = false>
 std::vector<ForceSums> force_brute(const tasks::Particles& p, const std::array<double, 3>& box,
-                                   const physics::ViscosityParams& visc) {
+                                   const physics::ViscosityParams& visc, double conduction_alpha = 0) {
   using namespace physics;
+  constexpr int D = K::dim;
   std::vector<ForceSums> s(p.size());
-  auto side = [&](std::size_t i) { return ForceSide{1 / p.h[i], p.rho[i], p.pterm[i], p.c[i], p.balsara[i]}; };
-  for_each_pair_brute<D>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
+  auto side = [&](std::size_t i) {
+    ForceSide f{1 / p.h[i], p.rho[i], p.pterm[i], p.c[i], p.visc[i]};
+    if (Conduction) {
+      f.u = p.u_pred[i];
+      f.P = p.P[i];
+    }
+    return f;
+  };
+  for_each_pair_brute<K>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
     Vec<D> dv;
     for (int d = 0; d < D; ++d) dv[d] = p.v_pred[d][i] - p.v_pred[d][j];
     const double r = std::sqrt(r2);
-    const ForceTerm t = force_term<D>(r, r > 0 ? 1 / r : 0, dot<D>(dv, dx), side(i), side(j), visc);
+    const ForceTerm t =
+        force_term<K, Conduction>(r, r > 0 ? 1 / r : 0, dot<D>(dv, dx), side(i), side(j), visc, conduction_alpha);
     for (int d = 0; d < D; ++d) s[i].a[d] -= p.m[j] * t.acc * dx[d];
-    s[i].adot += p.m[j] * t.adot;
+    s[i].adot += p.m[j] * (t.adot + 2 * t.cond);
     s[i].v_sig = std::max(s[i].v_sig, t.v_sig);
   });
   return s;

@@ -6,7 +6,6 @@
 #include <random>
 
 #include "tasks/particles.hpp"
-#include "tasks/physics/kernel.hpp"
 
 namespace sphtask::test {
 
@@ -34,7 +33,7 @@ tasks::Particles random_particles(std::size_t n, const std::array<double, 3>& bo
     p.rho[i] = 0.5 + uni(rng);
     p.pterm[i] = 0.1 + uni(rng);
     p.c[i] = 1 + uni(rng);
-    p.balsara[i] = uni(rng);
+    p.visc[i] = uni(rng);
     p.id[i] = static_cast<std::int64_t>(i + 1);
   }
   return p;

@@ -45,30 +45,42 @@ void require_same_outputs(const tasks::Particles& a, const tasks::Particles& b) 
   }
 }
 
-template <int D> void symmetric_equals_two_one_sided() {
+// Conduction needs the predicted u and P of every particle.
+void add_conduction_inputs(tasks::Particles& p) {
+  p.allocate_optional("u_pred");
+  p.allocate_optional("P");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.u_pred[i] = 1 + std::fmod(0.37 * static_cast<double>(i), 1.0);
+    p.P[i] = 0.5 + std::fmod(0.61 * static_cast<double>(i), 1.0);
+  }
+}
+
+template <class K, bool Conduction> void symmetric_equals_two_one_sided() {
+  constexpr int D = K::dim;
   // Two cells' worth of particles in a small box so that most pairs interact.
   tasks::Particles sym = test::random_particles<D>(120, {1, 1, 1}, 7, 0.8);
   for (std::size_t i = 0; i < sym.size(); ++i) sym.h[i] *= 1.5;
+  if (Conduction) add_conduction_inputs(sym);
   clear_outputs<D>(sym);
   tasks::Particles one = sym;
   const Range ci{0, 70}, cj{70, 120};
   const std::array<double, D> zero{};
-  const physics::ViscosityParams visc{0.8, 3.0};
+  const tasks::ForceParams fp{{3.0}, 1.0};
 
   // Pair of cells.
-  tasks::density_cells<D, true>(tasks::DensityView<D>(sym), ci, cj, zero, false);
-  tasks::density_cells<D, false>(tasks::DensityView<D>(one), ci, cj, zero, false);
-  tasks::density_cells<D, false>(tasks::DensityView<D>(one), cj, ci, zero, false);
-  tasks::force_cells<D, true>(tasks::ForceView<D>(sym), ci, cj, zero, false, visc);
-  tasks::force_cells<D, false>(tasks::ForceView<D>(one), ci, cj, zero, false, visc);
-  tasks::force_cells<D, false>(tasks::ForceView<D>(one), cj, ci, zero, false, visc);
+  tasks::density_cells<K, true>(tasks::DensityView<D>(sym), ci, cj, zero, false);
+  tasks::density_cells<K, false>(tasks::DensityView<D>(one), ci, cj, zero, false);
+  tasks::density_cells<K, false>(tasks::DensityView<D>(one), cj, ci, zero, false);
+  tasks::force_cells<K, true, Conduction>(tasks::ForceView<D>(sym), ci, cj, zero, false, fp);
+  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), ci, cj, zero, false, fp);
+  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), cj, ci, zero, false, fp);
   require_same_outputs(sym, one);
 
   // A cell with itself, on top of the pair sums.
-  tasks::density_cells<D, true>(tasks::DensityView<D>(sym), ci, ci, zero, true);
-  tasks::density_cells<D, false>(tasks::DensityView<D>(one), ci, ci, zero, true);
-  tasks::force_cells<D, true>(tasks::ForceView<D>(sym), ci, ci, zero, true, visc);
-  tasks::force_cells<D, false>(tasks::ForceView<D>(one), ci, ci, zero, true, visc);
+  tasks::density_cells<K, true>(tasks::DensityView<D>(sym), ci, ci, zero, true);
+  tasks::density_cells<K, false>(tasks::DensityView<D>(one), ci, ci, zero, true);
+  tasks::force_cells<K, true, Conduction>(tasks::ForceView<D>(sym), ci, ci, zero, true, fp);
+  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), ci, ci, zero, true, fp);
   require_same_outputs(sym, one);
 
   // Not a vacuous comparison: most particles have neighbours.
@@ -79,23 +91,28 @@ template <int D> void symmetric_equals_two_one_sided() {
 
 // Runs every pair task of the grid in chain order, like one fire of the graph's density and force
 // phases, and compares with the brute-force sums.
-template <int D> void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed) {
+template <class K, bool Conduction = false>
+void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed) {
+  constexpr int D = K::dim;
   tasks::Particles p = test::random_particles<D>(n, box, seed);
+  if (Conduction) add_conduction_inputs(p);
   clear_outputs<D>(p);
   const double h_max = *std::max_element(p.h.begin(), p.h.end());
-  tasks::CellGrid<D> grid(box, physics::kernel_gamma<D> * h_max, n, 64);
+  tasks::CellGrid<D> grid(box, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(p);
-  const physics::ViscosityParams visc{0.8, 3.0};
+  const tasks::ForceParams fp{{3.0}, Conduction ? 1.0 : 0.0};
   // What a step does: boxes and supports per sub-cell, then all density tasks, then (the force
   // reads rho) all force tasks.
   std::vector<tasks::Bounds<D>> bounds(grid.num_cells() * tasks::CellGrid<D>::subcells);
   for (int c = 0; c < grid.num_cells(); ++c)
     for (int s = 0; s < tasks::CellGrid<D>::subcells; ++s)
-      bounds[c * tasks::CellGrid<D>::subcells + s] = tasks::bounds_of<D>(p, grid.subcell_begin(c, s), grid.subcell_end(c, s));
-  for (const auto& task : grid.pair_tasks()) tasks::density_pair_task<D>(grid, bounds, tasks::DensityView<D>(p), task);
-  for (const auto& task : grid.pair_tasks()) tasks::force_pair_task<D>(grid, bounds, tasks::ForceView<D>(p), task, visc);
-  const auto rho = test::density_brute<D>(p, box);
-  const auto force = test::force_brute<D>(p, box, visc);
+      bounds[c * tasks::CellGrid<D>::subcells + s] = tasks::bounds_of<K>(p, grid.subcell_begin(c, s), grid.subcell_end(c, s));
+  for (const auto& task : grid.pair_tasks())
+    tasks::density_pair_task<K, true>(grid, bounds, tasks::DensityView<D>(p), task);
+  for (const auto& task : grid.pair_tasks())
+    tasks::force_pair_task<K, Conduction>(grid, bounds, tasks::ForceView<D>(p), task, fp);
+  const auto rho = test::density_brute<K>(p, box);
+  const auto force = test::force_brute<K, Conduction>(p, box, fp.viscosity, fp.conduction_alpha);
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     REQUIRE(close(p.rho[i], rho[i].rho));
@@ -118,16 +135,25 @@ template <int D> void grid_equals_brute_force(std::size_t n, std::array<double, 
 }  // namespace
 
 TEST_CASE("a symmetric interaction equals two one-sided ones, bit for bit") {
-  symmetric_equals_two_one_sided<1>();
-  symmetric_equals_two_one_sided<2>();
-  symmetric_equals_two_one_sided<3>();
+  using namespace physics;
+  symmetric_equals_two_one_sided<CubicSpline<1>, false>();
+  symmetric_equals_two_one_sided<CubicSpline<2>, false>();
+  symmetric_equals_two_one_sided<CubicSpline<3>, false>();
+  symmetric_equals_two_one_sided<QuinticSpline<3>, false>();
+  symmetric_equals_two_one_sided<WendlandC2<2>, true>();
+  symmetric_equals_two_one_sided<CubicSpline<3>, true>();
 }
 
 TEST_CASE("cell-grid pair tasks equal the O(N^2) sums, periodic, particles on the faces") {
-  SUBCASE("1D") { grid_equals_brute_force<1>(400, {1, 1, 1}, 1); }
-  SUBCASE("2D") { grid_equals_brute_force<2>(1500, {1, 0.6, 1}, 2); }
-  SUBCASE("3D, non-cubic box with 2 cells across one side") { grid_equals_brute_force<3>(3000, {1, 0.7, 0.4}, 3); }
-  SUBCASE("3D, a single cell across one side") { grid_equals_brute_force<3>(2000, {1, 1, 0.2}, 4); }
+  using namespace physics;
+  SUBCASE("1D") { grid_equals_brute_force<CubicSpline<1>>(400, {1, 1, 1}, 1); }
+  SUBCASE("2D") { grid_equals_brute_force<CubicSpline<2>>(1500, {1, 0.6, 1}, 2); }
+  SUBCASE("3D, non-cubic box with 2 cells across one side") {
+    grid_equals_brute_force<CubicSpline<3>>(3000, {1, 0.7, 0.4}, 3);
+  }
+  SUBCASE("3D, a single cell across one side") { grid_equals_brute_force<CubicSpline<3>>(2000, {1, 1, 0.2}, 4); }
+  SUBCASE("2D Wendland C2 with conduction") { grid_equals_brute_force<WendlandC2<2>, true>(1500, {1, 1, 1}, 5); }
+  SUBCASE("3D quintic spline") { grid_equals_brute_force<QuinticSpline<3>>(2500, {1, 1, 1}, 6); }
 }
 
 TEST_CASE("the pair list covers every neighbouring cell pair once and tasks touch at most 2^D blocks") {

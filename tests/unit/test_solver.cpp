@@ -23,13 +23,13 @@ template <int D> tasks::HydroParams params(double box_side) {
 // The density of a lattice particle from the kernel summed over lattice offsets directly, with
 // no cells and no tasks: the exact SPH answer for that h.
 template <int D> double lattice_kernel_sum(double h, double dx) {
-  const int reach = static_cast<int>(physics::kernel_gamma<D> * h / dx) + 1;
+  const int reach = static_cast<int>(physics::kernel_gamma<physics::CubicSpline<D>> * h / dx) + 1;
   const int width = 2 * reach + 1;
   double sum = 0;
   for (int k = 0; k < static_cast<int>(std::pow(width, D)); ++k) {
     double r2 = 0;
     for (int d = 0, q = k; d < D; ++d, q /= width) r2 += std::pow((q % width - reach) * dx, 2);
-    sum += physics::kernel<D>(std::sqrt(r2) / h).w / physics::ipow<D>(h);
+    sum += physics::kernel<physics::CubicSpline<D>>(std::sqrt(r2) / h).w / physics::ipow<D>(h);
   }
   return sum;
 }
@@ -60,10 +60,10 @@ template <int D> void h_reaches_target() {
   const tasks::StepReport rep = solver->initialise(false);
   CHECK(rep.ghost_recomputed > 0);  // the iteration really iterated
   const tasks::Particles& q = solver->particles();
-  const auto sums = test::density_brute<D>(q, box);
+  const auto sums = test::density_brute<physics::CubicSpline<D>>(q, box);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    const auto s = physics::end_density<D>(sums[i], q.m[i], q.h[i]);
+    const auto s = physics::end_density<physics::CubicSpline<D>>(sums[i], q.m[i], q.h[i]);
     const double hd = physics::ipow<D>(q.h[i]);
     const double f = s.wcount * hd - physics::ipow<D>(prm.eta);
     const double fp = s.wcount_dh * hd + D * s.wcount * hd / q.h[i];
@@ -80,10 +80,11 @@ template <int D> void graph_equals_brute_force() {
   auto solver = tasks::make_hydro_solver(std::move(p), prm);
   solver->initialise(false);
   const tasks::Particles& q = solver->particles();
-  const auto sums = test::density_brute<D>(q, box);
-  const auto force = test::force_brute<D>(q, box, prm.viscosity);
+  using K = physics::CubicSpline<D>;
+  const auto sums = test::density_brute<K>(q, box);
+  const auto force = test::force_brute<K>(q, box, prm.viscosity_params);
   for (std::size_t i = 0; i < q.size(); ++i) {
-    const auto s = physics::end_density<D>(sums[i], q.m[i], q.h[i]);
+    const auto s = physics::end_density<K>(sums[i], q.m[i], q.h[i]);
     REQUIRE(q.rho[i] == doctest::Approx(s.rho).epsilon(1e-11));
     double scale = 0;
     for (int d = 0; d < D; ++d) scale = std::max(scale, std::fabs(force[i].a[d]));

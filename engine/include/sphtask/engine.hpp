@@ -34,24 +34,48 @@ std::string_view version();
 
 inline constexpr double unlimited = std::numeric_limits<double>::infinity();
 
-// Names and defaults follow SWIFT's parameter file (SPH:..., TimeIntegration:..., Scheduler:...).
+// The engine's settings, in the sections and with the names and defaults of the parameter file
+// (SPH:resolution_eta is config.sph.resolution_eta). Only what a scene switches on is computed.
 struct Config {
-  // SPH
-  double gamma = 5.0 / 3.0;          // adiabatic index
-  double resolution_eta = 1.2348;    // h = eta (m/rho)^(1/D): about 48 neighbours in 3D
-  double h_tolerance = 1e-4;
-  int max_ghost_iterations = 30;
-  double h_max = unlimited;
-  double viscosity_alpha = 0.8;
-  double viscosity_beta = 3.0;
-  double CFL_condition = 0.1;
-  double max_volume_change = 1.4;
-  // TimeIntegration
-  double dt_min = 1e-10;             // a smaller time step stops the run (time-step collapse)
-  double dt_max = unlimited;
-  // Scheduler
-  int threads = 0;                   // 0: as many as the machine has
-  int block_particles = 256;         // particles per task block
+  struct SPH {
+    std::string kernel = "cubic_spline";     // cubic_spline | quintic_spline | wendland_c2 (2D, 3D)
+    double resolution_eta = 1.2348;          // h = eta (m/rho)^(1/D): ~48 neighbours in 3D (cubic)
+    double h_tolerance = 1e-4;
+    int max_ghost_iterations = 30;
+    double h_max = unlimited;
+    double CFL_condition = 0.1;
+    double max_volume_change = 1.4;
+    // constant: alpha; balsara: alpha times the Balsara factor (Gadget-2); morris_monaghan: a
+    // per-particle alpha in [alpha_min, alpha_max] evolved by the Morris-Monaghan switch, times Balsara.
+    std::string viscosity = "balsara";
+    double viscosity_alpha = 0.8;
+    double viscosity_alpha_min = 0.1;
+    double viscosity_alpha_max = 2.0;
+    double viscosity_decay_length = 0.2;
+    double viscosity_beta = 3.0;
+    double conduction_alpha = 0;             // artificial conduction (Price 2008); 0: off
+  } sph;
+  struct EoS {
+    double gamma = 5.0 / 3.0;                // adiabatic index of the ideal gas
+  } eos;
+  struct TimeIntegration {
+    double dt_min = 1e-10;                   // a smaller time step stops the run (time-step collapse)
+    double dt_max = unlimited;
+  } time_integration;
+  struct InitialConditions {
+    bool periodic = true;                    // false: open boundaries, nothing wraps
+  } initial_conditions;
+  struct ExternalPotential {
+    std::string type = "none";               // none | constant | point_mass
+    std::array<double, 3> acceleration{};    // constant
+    std::array<double, 3> position{};        // point mass (G = 1 unless set)
+    double mass = 0, softening = 0, G = 1;
+    double timestep_mult = 0.03;             // point mass: dt <= mult x orbital time
+  } external_potential;
+  struct Scheduler {
+    int threads = 0;                         // 0: as many as the machine has
+    int block_particles = 256;               // particles per task block
+  } scheduler;
 };
 
 // Particles given as plain arrays (3-vectors interleaved: x0 y0 z0 x1 ...; unused components of
@@ -113,15 +137,34 @@ struct TaskRecord {
   std::int64_t t0_ns = 0, t1_ns = 0;
 };
 
+// What a run does: TimeIntegration:time_end and max_steps, and the Snapshots section.
 struct RunPlan {
   double t_end = unlimited;
   std::int64_t max_steps = -1;          // -1: no limit
   double snapshot_dt = 0;               // 0: no snapshots between the first and the last
   std::vector<double> snapshot_times;   // explicit output times (with or instead of snapshot_dt)
-  std::string output_dir = ".";
+  std::string output_dir = "output";
   std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; run() first removes the files
                                         // of that pattern an earlier run left in output_dir
 };
+
+// A parameter file: the engine's settings, the run, and the initial conditions to read.
+struct Scene {
+  Config config;
+  RunPlan plan;
+  std::string ic_file;                  // InitialConditions:file_name
+};
+
+// Reads a SWIFT-style YAML parameter file (sections SPH, EoS, TimeIntegration, Snapshots,
+// InitialConditions, ExternalPotential, Scheduler), then applies overrides "Section:key=value" in
+// order. Unknown keys, bad values and keys given twice throw input_error naming the key.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same overrides on a scene in memory (e.g. the defaults).
+void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
+// Every parameter with its value, as YAML: what a run writes beside its snapshots.
+std::string to_yaml(const Scene& scene);
+// Every "Section:key" the parameter file knows.
+std::vector<std::string> parameter_names();
 
 struct RunObserver {
   std::function<void(const StepInfo&)> on_step;
@@ -148,7 +191,8 @@ class Engine {
   void run_until(double t_end, const std::function<void(const StepInfo&)>& on_step = {},
                  std::int64_t max_steps = -1);
   // run_until with snapshots: the initial state, each output time, and the final state.
-  void run(const RunPlan& plan, const RunObserver& observer = {});
+  // used_parameters, when given, is written beside them (used_parameters.yml).
+  void run(const RunPlan& plan, const RunObserver& observer = {}, const std::string& used_parameters = {});
 
   FieldView field(std::string_view name) const;  // x v m h rho A u P v_pred a Adot v_sig ...
   std::span<const std::int64_t> ids() const;
@@ -170,6 +214,18 @@ class Engine {
   explicit Engine(std::unique_ptr<Impl>);
   std::unique_ptr<Impl> impl_;
 };
+
+// What a run would build, without running it: checks the initial conditions and the settings
+// (throwing as Engine would), sorts the particles into cells and builds the task graph.
+struct DryRun {
+  std::size_t particles = 0;
+  int dimension = 3;
+  GraphStats graph;
+  std::size_t particle_bytes = 0;   // field arrays
+  std::size_t predicted_bytes = 0;  // arrays, cells, graph and sort buffers (the peak of a run, roughly)
+};
+DryRun dry_run(const std::string& ic_path, const Config& config = {});
+DryRun dry_run(const ParticleArrays& particles, const Config& config = {});
 
 // Lets this process run up to n threads (e.g. -t 4 on a 2-core machine, to test determinism).
 // Without one, an engine asking for more threads than cores gets as many as there are cores.

@@ -1,0 +1,223 @@
+// The parameter file's keys: one table that parses values into a Scene, prints them back as the
+// used-parameters file, and lists the names. Ranges are checked where the settings are used
+// (particle_setup.cpp), so a value from a file, an override or the API meets the same rules.
+#include <sphtask/engine.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <functional>
+#include <map>
+
+#include "io/error.hpp"
+#include "io/parameter_file.hpp"
+
+namespace sphtask {
+
+namespace {
+
+using Values = std::vector<std::string>;
+
+struct Param {
+  std::string_view key;
+  std::function<void(Scene&, const Values&)> set;  // throws std::invalid_argument with the reason
+  std::function<std::string(const Scene&)> yaml;
+};
+
+std::string one(const Values& v) {
+  if (v.size() != 1) throw std::invalid_argument("expected one value, not a list");
+  return v[0];
+}
+
+double to_double(const std::string& s) {
+  if (s == "inf" || s == "infinity") return unlimited;
+  double x = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
+    throw std::invalid_argument(fmt::format("'{}' is not a number", s));
+  return x;
+}
+
+template <class Int> Int to_int(const std::string& s) {
+  Int x = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
+    throw std::invalid_argument(fmt::format("'{}' is not an integer", s));
+  return x;
+}
+
+bool to_bool(const std::string& s) {
+  if (s == "1" || s == "true" || s == "yes") return true;
+  if (s == "0" || s == "false" || s == "no") return false;
+  throw std::invalid_argument(fmt::format("'{}' is not 0/1 or true/false", s));
+}
+
+std::string number_text(double x) { return x == unlimited ? "inf" : fmt::format("{}", x); }
+
+// Parameter entries by the type of the field `get(scene)` refers to.
+template <class Get> Param param(std::string_view key, Get get) {
+  using T = std::remove_cvref_t<decltype(get(std::declval<Scene&>()))>;
+  Param p{key, {}, {}};
+  p.set = [get](Scene& s, const Values& v) {
+    T& field = get(s);
+    if constexpr (std::is_same_v<T, double>) field = to_double(one(v));
+    else if constexpr (std::is_same_v<T, bool>) field = to_bool(one(v));
+    else if constexpr (std::is_integral_v<T>) field = to_int<T>(one(v));
+    else if constexpr (std::is_same_v<T, std::string>) field = one(v);
+    else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      field.clear();
+      for (const std::string& x : v)
+        if (!x.empty()) field.push_back(to_double(x));
+    } else {
+      static_assert(std::is_same_v<T, std::array<double, 3>>);
+      if (v.size() != 3) throw std::invalid_argument(fmt::format("expected a list of 3 numbers, got {}", v.size()));
+      for (int k = 0; k < 3; ++k) field[k] = to_double(v[k]);
+    }
+  };
+  p.yaml = [get](const Scene& s) -> std::string {
+    T& field = get(const_cast<Scene&>(s));
+    if constexpr (std::is_same_v<T, double>) return number_text(field);
+    else if constexpr (std::is_same_v<T, bool>) return field ? "1" : "0";
+    else if constexpr (std::is_integral_v<T>) return fmt::format("{}", field);
+    else if constexpr (std::is_same_v<T, std::string>) {
+      std::string quoted = "'";  // YAML single quotes: only ' itself needs doubling
+      for (char c : field) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+      return quoted + "'";
+    }
+    else {
+      std::string out = "[";
+      for (std::size_t k = 0; k < field.size(); ++k) out += (k ? ", " : "") + number_text(field[k]);
+      return out + "]";
+    }
+  };
+  return p;
+}
+
+const std::vector<Param>& table() {
+  static const std::vector<Param> t = {
+      param("InitialConditions:file_name", [](Scene& s) -> auto& { return s.ic_file; }),
+      param("InitialConditions:periodic", [](Scene& s) -> auto& { return s.config.initial_conditions.periodic; }),
+      param("TimeIntegration:time_end", [](Scene& s) -> auto& { return s.plan.t_end; }),
+      param("TimeIntegration:max_steps", [](Scene& s) -> auto& { return s.plan.max_steps; }),
+      param("TimeIntegration:dt_min", [](Scene& s) -> auto& { return s.config.time_integration.dt_min; }),
+      param("TimeIntegration:dt_max", [](Scene& s) -> auto& { return s.config.time_integration.dt_max; }),
+      param("Snapshots:basename", [](Scene& s) -> auto& { return s.plan.basename; }),
+      param("Snapshots:output_dir", [](Scene& s) -> auto& { return s.plan.output_dir; }),
+      param("Snapshots:delta_time", [](Scene& s) -> auto& { return s.plan.snapshot_dt; }),
+      param("Snapshots:output_times", [](Scene& s) -> auto& { return s.plan.snapshot_times; }),
+      param("SPH:kernel", [](Scene& s) -> auto& { return s.config.sph.kernel; }),
+      param("SPH:resolution_eta", [](Scene& s) -> auto& { return s.config.sph.resolution_eta; }),
+      param("SPH:h_tolerance", [](Scene& s) -> auto& { return s.config.sph.h_tolerance; }),
+      param("SPH:max_ghost_iterations", [](Scene& s) -> auto& { return s.config.sph.max_ghost_iterations; }),
+      param("SPH:h_max", [](Scene& s) -> auto& { return s.config.sph.h_max; }),
+      param("SPH:CFL_condition", [](Scene& s) -> auto& { return s.config.sph.CFL_condition; }),
+      param("SPH:max_volume_change", [](Scene& s) -> auto& { return s.config.sph.max_volume_change; }),
+      param("SPH:viscosity", [](Scene& s) -> auto& { return s.config.sph.viscosity; }),
+      param("SPH:viscosity_alpha", [](Scene& s) -> auto& { return s.config.sph.viscosity_alpha; }),
+      param("SPH:viscosity_alpha_min", [](Scene& s) -> auto& { return s.config.sph.viscosity_alpha_min; }),
+      param("SPH:viscosity_alpha_max", [](Scene& s) -> auto& { return s.config.sph.viscosity_alpha_max; }),
+      param("SPH:viscosity_decay_length", [](Scene& s) -> auto& { return s.config.sph.viscosity_decay_length; }),
+      param("SPH:viscosity_beta", [](Scene& s) -> auto& { return s.config.sph.viscosity_beta; }),
+      param("SPH:conduction_alpha", [](Scene& s) -> auto& { return s.config.sph.conduction_alpha; }),
+      param("EoS:gamma", [](Scene& s) -> auto& { return s.config.eos.gamma; }),
+      param("ExternalPotential:type", [](Scene& s) -> auto& { return s.config.external_potential.type; }),
+      param("ExternalPotential:acceleration", [](Scene& s) -> auto& { return s.config.external_potential.acceleration; }),
+      param("ExternalPotential:position", [](Scene& s) -> auto& { return s.config.external_potential.position; }),
+      param("ExternalPotential:mass", [](Scene& s) -> auto& { return s.config.external_potential.mass; }),
+      param("ExternalPotential:softening", [](Scene& s) -> auto& { return s.config.external_potential.softening; }),
+      param("ExternalPotential:G", [](Scene& s) -> auto& { return s.config.external_potential.G; }),
+      param("ExternalPotential:timestep_mult", [](Scene& s) -> auto& { return s.config.external_potential.timestep_mult; }),
+      param("Scheduler:threads", [](Scene& s) -> auto& { return s.config.scheduler.threads; }),
+      param("Scheduler:block_particles", [](Scene& s) -> auto& { return s.config.scheduler.block_particles; }),
+  };
+  return t;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+void apply(Scene& scene, const io::ParameterEntry& e, const std::string& where) {
+  const auto& t = table();
+  const auto it = std::find_if(t.begin(), t.end(), [&](const Param& p) { return p.key == e.key; });
+  if (it == t.end()) {
+    const auto nearest = std::min_element(t.begin(), t.end(), [&](const Param& a, const Param& b) {
+      return edit_distance(a.key, e.key) < edit_distance(b.key, e.key);
+    });
+    const bool close = edit_distance(nearest->key, e.key) <= 3;
+    throw input_error(fmt::format("{}unknown parameter {}{}", where, e.key,
+                                  close ? fmt::format(" (did you mean {}?)", nearest->key) : std::string()));
+  }
+  try {
+    it->set(scene, e.values);
+  } catch (const std::invalid_argument& err) {
+    throw input_error(fmt::format("{}{}: {}", where, e.key, err.what()));
+  }
+}
+
+}  // namespace
+
+void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    try {
+      apply(scene, io::parse_override(o), "-P: ");
+    } catch (const io::InputError& e) {
+      throw input_error(e.what());
+    }
+  }
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  Scene scene;
+  std::vector<io::ParameterEntry> entries;
+  try {
+    entries = io::read_parameter_file(path);
+  } catch (const io::InputError& e) {
+    throw input_error(e.what());
+  }
+  for (const io::ParameterEntry& e : entries) apply(scene, e, fmt::format("{}: line {}: ", path, e.line));
+  apply_overrides(scene, overrides);
+  return scene;
+}
+
+std::string to_yaml(const Scene& scene) {
+  std::string out = fmt::format("# sphtask {} used parameters (defaults included)\n", version());
+  std::string_view section;
+  for (const Param& p : table()) {
+    const std::size_t colon = p.key.find(':');
+    if (p.key.substr(0, colon) != section) {
+      section = p.key.substr(0, colon);
+      out += fmt::format("\n{}:\n", section);
+    }
+    out += fmt::format("  {}: {}\n", p.key.substr(colon + 1), p.yaml(scene));
+  }
+  return out;
+}
+
+std::vector<std::string> parameter_names() {
+  std::vector<std::string> names;
+  for (const Param& p : table()) names.emplace_back(p.key);
+  return names;
+}
+
+namespace detail {
+std::vector<std::pair<std::string, std::string>> parameter_values(const Scene& scene) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Param& p : table()) out.emplace_back(p.key, p.yaml(scene));
+  return out;
+}
+}  // namespace detail
+
+}  // namespace sphtask
