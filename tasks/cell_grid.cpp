@@ -32,15 +32,16 @@ template <int D> std::vector<std::array<int, D>> half_shell() {
 }  // namespace
 
 template <int D>
-CellGrid<D>::CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block)
-    : box_(box) {
+CellGrid<D>::CellGrid(const GridRegion& region, double min_width, std::size_t n, int particles_per_block)
+    : region_(region) {
   for (int d = 0; d < D; ++d) {
-    n_[d] = static_cast<int>(std::floor(box[d] / min_width));
-    if (n_[d] < 1)
-      throw std::invalid_argument("box size " + std::to_string(box[d]) + " in dimension " + std::to_string(d) +
-                                  " is smaller than the kernel support plus drift margin " +
+    n_[d] = static_cast<int>(std::floor(region.size[d] / min_width));
+    if (n_[d] < 1 && region.periodic)
+      throw std::invalid_argument("box size " + std::to_string(region.size[d]) + " in dimension " +
+                                  std::to_string(d) + " is smaller than the kernel support plus drift margin " +
                                   std::to_string(min_width) + "; the box must hold at least one cell");
-    width_[d] = box[d] / n_[d];
+    n_[d] = std::max(n_[d], 1);
+    width_[d] = std::max(region.size[d] / n_[d], min_width);
   }
   int cells = 1;
   for (int d = 0; d < D; ++d) cells *= n_[d];
@@ -125,18 +126,22 @@ template <int D> void CellGrid<D>::build_pair_tasks() {
     for (const auto& o : offsets) {
       std::array<int, D> c, corner;
       std::array<double, D> shift{};
+      bool outside = false;
       for (int d = 0; d < D; ++d) {
         c[d] = a[d] + o[d];
         corner[d] = std::min(a[d], c[d]);
         if (c[d] >= n_[d]) {
           c[d] -= n_[d];
-          shift[d] = box_[d];
+          shift[d] = region_.size[d];
+          outside = true;
         } else if (c[d] < 0) {
           c[d] += n_[d];
-          shift[d] = -box_[d];
+          shift[d] = -region_.size[d];
+          outside = true;
         }
         if (corner[d] < 0) corner[d] += n_[d];
       }
+      if (outside && !region_.periodic) continue;
       const int cj = cell_id(c);
       PairTask<D>& t = by_owner[block_of(corner)];
       t.pairs.push_back({static_cast<std::uint32_t>(ci), static_cast<std::uint32_t>(cj), shift});
@@ -166,9 +171,9 @@ template <int D> int CellGrid<D>::subcell_of(const std::array<double, 3>& x) con
   std::array<int, D> c;
   int sub = 0;
   for (int d = 0; d < D; ++d) {
-    const double f = x[d] / width_[d];  // in cell widths
-    c[d] = std::clamp(static_cast<int>(f), 0, n_[d] - 1);
-    if (f - c[d] >= 0.5) sub |= 1 << d;
+    const double f = (x[d] - region_.lo[d]) / width_[d];  // in cell widths; clamped below
+    c[d] = static_cast<int>(std::clamp(f, 0.0, n_[d] - 1.0));
+    if (std::clamp(f - c[d], 0.0, 1.0) >= 0.5) sub |= 1 << d;
   }
   return cell_id(c) * subcells + sub;
 }
@@ -180,13 +185,15 @@ template <int D> void CellGrid<D>::sort(Particles& p) {
   std::vector<std::uint32_t> count(keys + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 3> x{p.x[0][i], p.x[1][i], p.x[2][i]};
-    for (int d = 0; d < D; ++d) {
-      // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
-      double& xd = p.x[d][i];
-      xd -= box_[d] * std::floor(xd / box_[d]);
-      if (xd >= box_[d]) xd = 0;  // x slightly below 0 can round up to exactly the box size
-      x[d] = xd;
-    }
+    if (region_.periodic)
+      for (int d = 0; d < D; ++d) {
+        // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
+        const double L = region_.size[d];
+        double& xd = p.x[d][i];
+        xd -= L * std::floor(xd / L);
+        if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
+        x[d] = xd;
+      }
     key[i] = static_cast<std::uint32_t>(subcell_of(x));
     ++count[key[i] + 1];
   }
@@ -204,19 +211,22 @@ template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>:
   for (int k = 0; k < total; ++k) {
     std::array<int, D> c;
     std::array<double, D> shift{};
+    bool outside = false;
     int r = k;
     for (int d = D - 1; d >= 0; --d) {
       c[d] = a[d] + r % 3 - 1;
       r /= 3;
       if (c[d] >= n_[d]) {
         c[d] -= n_[d];
-        shift[d] = box_[d];
+        shift[d] = region_.size[d];
+        outside = true;
       } else if (c[d] < 0) {
         c[d] += n_[d];
-        shift[d] = -box_[d];
+        shift[d] = -region_.size[d];
+        outside = true;
       }
     }
-    out.emplace_back(cell_id(c), shift);
+    if (!outside || region_.periodic) out.emplace_back(cell_id(c), shift);
   }
   return out;
 }

@@ -1,6 +1,9 @@
 #pragma once
-// A uniform periodic grid of cells no narrower than the largest kernel support (plus room for
-// drift), grouped into blocks of cells: a block is the unit of work of one task node.
+// A uniform grid of cells no narrower than the largest kernel support (plus room for drift),
+// grouped into blocks of cells: a block is the unit of work of one task node. Periodic: the grid
+// covers the box and pairs wrap around it. Open: it covers a given region (the particles' bounding
+// box with a margin), nothing wraps, and particles beyond it sort into the edge cells (still
+// correct, since clamping keeps neighbours in neighbouring cells; only slower).
 //
 // Cells are numbered block-major (all cells of block 0, then block 1, ...), and particles are
 // counting-sorted by cell and, inside a cell, by its 2^D half-width sub-cells, so every sub-cell,
@@ -33,12 +36,21 @@ template <int D> struct PairTask {
   std::vector<CellPair<D>> pairs;
 };
 
+struct GridRegion {
+  std::array<double, 3> lo{}, size{};  // covered region; periodic: [0, box)
+  bool periodic = true;
+};
+
 // Cell-grid geometry. Dimensions beyond D are not gridded.
 template <int D> class CellGrid {
  public:
   // Cells at least min_width wide; blocks of about particles_per_block particles for n particles.
-  // Throws std::invalid_argument if the box is narrower than min_width in some dimension.
-  CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block);
+  // Throws std::invalid_argument if a periodic box is narrower than min_width in some dimension.
+  CellGrid(const GridRegion& region, double min_width, std::size_t n, int particles_per_block);
+  CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block)
+      : CellGrid(GridRegion{{}, box, true}, min_width, n, particles_per_block) {}
+
+  const GridRegion& region() const { return region_; }
 
   const std::array<int, D>& cells_per_dim() const { return n_; }
   const std::array<int, D>& blocks_per_dim() const { return nb_; }
@@ -47,7 +59,7 @@ template <int D> class CellGrid {
   int num_cells() const { return static_cast<int>(coord_.size()); }
   int num_blocks() const { return static_cast<int>(block_first_cell_.size()) - 1; }
 
-  // Sorts particles by cell (stable counting sort), wrapping positions into the box first.
+  // Sorts particles by cell (stable counting sort), wrapping positions into a periodic box first.
   void sort(Particles& p);
 
   static constexpr int subcells = 1 << D;
@@ -76,7 +88,7 @@ template <int D> class CellGrid {
   void build_numbering();
   void build_pair_tasks();
 
-  std::array<double, 3> box_;
+  GridRegion region_;
   std::array<int, D> n_{}, nb_{}, edge_{};
   std::array<double, D> width_{};
   std::vector<std::array<int, D>> coord_;  // cell id -> coordinates

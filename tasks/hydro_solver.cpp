@@ -83,7 +83,7 @@ template <class K> class Solver final : public HydroSolver {
     bool sorted = false, regridded = false;
     if (!fits(drifted + this_drift)) {
       sorted = true;
-      if (!fits(this_drift) || cells_could_halve(support, this_drift)) {
+      if (!fits(this_drift) || cells_could_halve(support, this_drift) || !inside_region()) {
         regrid(prm_.cell_margin * support + 2 * this_drift);
         regridded = true;
       } else {
@@ -124,13 +124,38 @@ template <class K> class Solver final : public HydroSolver {
   bool cells_could_halve(double support, double moved) const {
     const double w = prm_.cell_margin * support + 2 * moved;
     for (int d = 0; d < D; ++d)
-      if (std::floor(prm_.box[d] / w) < 2 * grid_->cells_per_dim()[d]) return false;
+      if (std::floor(grid_->region().size[d] / w) < 2 * grid_->cells_per_dim()[d]) return false;
+    return true;
+  }
+
+  // Periodic: the box. Open: the particles' bounding box with a margin for them to move into.
+  GridRegion region(double min_width) const {
+    if (prm_.periodic) return {{}, prm_.box, true};
+    GridRegion r{{}, {}, false};
+    for (int d = 0; d < D; ++d) {
+      const auto [lo, hi] = std::minmax_element(p_.x[d].begin(), p_.x[d].end());
+      const double margin = std::max(0.05 * (*hi - *lo), min_width);
+      r.lo[d] = *lo - margin;
+      r.size[d] = *hi - *lo + 2 * margin;
+    }
+    return r;
+  }
+
+  // Open boundaries: particles that left the grid's region sort into its edge cells, which is
+  // correct but slow; re-grid when that happens.
+  bool inside_region() const {
+    if (prm_.periodic) return true;
+    const GridRegion& r = grid_->region();
+    for (int d = 0; d < D; ++d) {
+      const auto [lo, hi] = std::minmax_element(p_.x[d].begin(), p_.x[d].end());
+      if (*lo < r.lo[d] || *hi > r.lo[d] + r.size[d]) return false;
+    }
     return true;
   }
 
   void regrid(double min_width) {
     try {
-      grid_ = std::make_unique<CellGrid<D>>(prm_.box, min_width, p_.size(), prm_.block_particles);
+      grid_ = std::make_unique<CellGrid<D>>(region(min_width), min_width, p_.size(), prm_.block_particles);
     } catch (const std::invalid_argument& e) {
       throw PhysicsError(fmt::format("step {}: {} (largest h {:.6g})", step_, e.what(),
                                      *std::max_element(p_.h.begin(), p_.h.end())));

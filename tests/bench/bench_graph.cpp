@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   const int fires = argc > 3 ? std::atoi(argv[3]) : 50;
   // Cells as the solver makes them for ~48 neighbours: 1.25 kernel supports of a uniform box.
   const double spacing = std::cbrt(1.0 / static_cast<double>(n));
-  const CellGrid<3> grid({1, 1, 1}, 1.25 * 1.825742 * 1.2348 * spacing, n, block);
+  const CellGrid<3> grid(std::array<double, 3>{1, 1, 1}, 1.25 * 1.825742 * 1.2348 * spacing, n, block);
   GraphTopology topo;
   topo.num_blocks = grid.num_blocks();
   for (const auto& t : grid.pair_tasks()) topo.pair_task_blocks.push_back(t.touched);

@@ -54,3 +54,43 @@ TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 10
   CHECK(worst < 1e-4);
   CHECK(std::fabs(e.totals().kinetic / kinetic0 - 1) > 1e-6);  // the flow did evolve
 }
+
+TEST_CASE("open boundaries: a cube of gas expands into vacuum without wrapping, conserving momentum") {
+  // A 12^3 lattice filling [0.25, 0.75]^3 of the unit box, at rest, pressure 1.
+  ParticleArrays a;
+  const int n = 12;
+  const double dx = 0.5 / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        a.position.insert(a.position.end(), {0.25 + (i + 0.5) * dx, 0.25 + (j + 0.5) * dx, 0.25 + (k + 0.5) * dx});
+        a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
+        a.mass.push_back(dx * dx * dx);
+        a.internal_energy.push_back(1.5);
+      }
+  Config c;
+  c.initial_conditions.periodic = false;
+  c.scheduler.threads = 2;
+  Engine e = Engine::from_arrays(a, c);
+  const Totals before = e.totals();
+  e.run_until(0.15);
+  const Totals after = e.totals();
+  const FieldView x = e.field("x");
+  double lo = 1, hi = 0, centre = 0;
+  for (std::size_t i = 0; i < x.size; ++i) {
+    lo = std::min(lo, x.data[0][i]);
+    hi = std::max(hi, x.data[0][i]);
+    centre += x.data[0][i] / static_cast<double>(x.size);
+  }
+  MESSAGE("open cube at t = 0.15: x in [", lo, ", ", hi, "], energy E/E0 - 1 = ",
+          (after.kinetic + after.thermal) / (before.kinetic + before.thermal) - 1, ", grids built ",
+          e.graph_stats().builds);
+  CHECK(lo < 0.2);
+  CHECK(hi > 0.8);  // expanded, and nothing wrapped to the far side
+  CHECK(centre == doctest::Approx(0.5).epsilon(1e-12));
+  std::array<double, 3> dp{};
+  for (int d = 0; d < 3; ++d) dp[d] = after.momentum[d] - before.momentum[d];
+  CHECK(norm(dp) / after.momentum_scale < 1e-12);
+  CHECK(std::fabs((after.kinetic + after.thermal) / (before.kinetic + before.thermal) - 1) < 2e-3);
+  CHECK(e.graph_stats().builds > 1);  // the grid followed the gas
+}

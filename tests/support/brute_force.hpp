@@ -8,13 +8,14 @@
 
 namespace sphtask::test {
 
-// Calls f(i, j, dx) for every i, j and image of j within the largest support of the pair.
+// Calls f(i, j, dx) for every i, j and image of j within the largest support of the pair; a box
+// of zero size means open boundaries (no images).
 template <class K, class F>
 void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>& box, F&& f) {
   using namespace physics;
   constexpr int D = K::dim;
   const std::size_t n = p.size();
-  constexpr int images = D == 1 ? 3 : D == 2 ? 9 : 27;
+  const int images = box[0] == 0 ? 1 : D == 1 ? 3 : D == 2 ? 9 : 27;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
       for (int k = 0; k < images; ++k) {
@@ -22,7 +23,7 @@ void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>&
         int r = k;
         bool self = i == j;
         for (int d = 0; d < D; ++d) {
-          const int o = r % 3 - 1;
+          const int o = images == 1 ? 0 : r % 3 - 1;
           r /= 3;
           if (o != 0) self = false;
           dx[d] = p.x[d][i] - (p.x[d][j] + o * box[d]);

@@ -91,14 +91,24 @@ template <class K, bool Conduction> void symmetric_equals_two_one_sided() {
 
 // Runs every pair task of the grid in chain order, like one fire of the graph's density and force
 // phases, and compares with the brute-force sums.
+// open: the grid covers only the middle of the box (particles outside it sort into the edge
+// cells), and nothing wraps.
 template <class K, bool Conduction = false>
-void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed) {
+void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed, bool open = false) {
   constexpr int D = K::dim;
   tasks::Particles p = test::random_particles<D>(n, box, seed);
   if (Conduction) add_conduction_inputs(p);
   clear_outputs<D>(p);
   const double h_max = *std::max_element(p.h.begin(), p.h.end());
-  tasks::CellGrid<D> grid(box, physics::kernel_gamma<K> * h_max, n, 64);
+  tasks::GridRegion region{{}, box, true};
+  if (open) {
+    region = {{}, {}, false};
+    for (int d = 0; d < D; ++d) {
+      region.lo[d] = 0.2 * box[d];
+      region.size[d] = 0.6 * box[d];
+    }
+  }
+  tasks::CellGrid<D> grid(region, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(p);
   const tasks::ForceParams fp{{3.0}, Conduction ? 1.0 : 0.0};
   // What a step does: boxes and supports per sub-cell, then all density tasks, then (the force
@@ -111,8 +121,9 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
     tasks::density_pair_task<K, true>(grid, bounds, tasks::DensityView<D>(p), task);
   for (const auto& task : grid.pair_tasks())
     tasks::force_pair_task<K, Conduction>(grid, bounds, tasks::ForceView<D>(p), task, fp);
-  const auto rho = test::density_brute<K>(p, box);
-  const auto force = test::force_brute<K, Conduction>(p, box, fp.viscosity, fp.conduction_alpha);
+  const std::array<double, 3> images = open ? std::array<double, 3>{} : box;
+  const auto rho = test::density_brute<K>(p, images);
+  const auto force = test::force_brute<K, Conduction>(p, images, fp.viscosity, fp.conduction_alpha);
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     REQUIRE(close(p.rho[i], rho[i].rho));
@@ -154,6 +165,11 @@ TEST_CASE("cell-grid pair tasks equal the O(N^2) sums, periodic, particles on th
   SUBCASE("3D, a single cell across one side") { grid_equals_brute_force<CubicSpline<3>>(2000, {1, 1, 0.2}, 4); }
   SUBCASE("2D Wendland C2 with conduction") { grid_equals_brute_force<WendlandC2<2>, true>(1500, {1, 1, 1}, 5); }
   SUBCASE("3D quintic spline") { grid_equals_brute_force<QuinticSpline<3>>(2500, {1, 1, 1}, 6); }
+  SUBCASE("open boundaries, particles beyond the grid's region") {
+    grid_equals_brute_force<CubicSpline<1>>(300, {1, 1, 1}, 7, true);
+    grid_equals_brute_force<CubicSpline<2>>(1200, {1, 1, 1}, 8, true);
+    grid_equals_brute_force<CubicSpline<3>>(2500, {1, 0.8, 1}, 9, true);
+  }
 }
 
 TEST_CASE("the pair list covers every neighbouring cell pair once and tasks touch at most 2^D blocks") {
