@@ -157,8 +157,9 @@ template <class K> class Solver final : public HydroSolver {
     try {
       grid_ = std::make_unique<CellGrid<D>>(region(min_width), min_width, p_.size(), prm_.block_particles);
     } catch (const std::invalid_argument& e) {
-      throw PhysicsError(fmt::format("step {}: {} (largest h {:.6g})", step_, e.what(),
-                                     *std::max_element(p_.h.begin(), p_.h.end())));
+      const auto widest = std::max_element(p_.h.begin(), p_.h.end()) - p_.h.begin();
+      throw PhysicsError(fmt::format("step {}: {}: {} has the largest smoothing length", step_, e.what(),
+                                     describe(widest)));
     }
     slots_.assign(grid_->num_blocks(), BlockSlot{});
     bounds_.assign(grid_->num_cells() * CellGrid<D>::subcells, Bounds<D>{});

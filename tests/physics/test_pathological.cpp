@@ -1,0 +1,101 @@
+// Awkward particle sets: the engine either runs them or stops with one clear message, never
+// crashes or hangs (each case is bounded by a step count).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "scenes.hpp"
+
+using namespace sphtask;
+
+namespace {
+
+ParticleArrays lattice(int n, double lo, double hi, double u = 1.5) {
+  ParticleArrays a;
+  const double dx = (hi - lo) / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        a.position.insert(a.position.end(), {lo + (i + 0.5) * dx, lo + (j + 0.5) * dx, lo + (k + 0.5) * dx});
+        a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
+        a.mass.push_back(dx * dx * dx);
+        a.internal_energy.push_back(u);
+      }
+  return a;
+}
+
+// Runs up to `steps` steps; returns "" or the error message.
+std::string run(const ParticleArrays& a, int steps, Config c = {}) {
+  c.scheduler.threads = 2;
+  try {
+    Engine e = Engine::from_arrays(a, c);
+    for (int s = 0; s < steps; ++s) e.step();
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      const double rho = e.field("rho").data[0][i], h = e.field("h").data[0][i];
+      if (!(rho > 0) || !(h > 0) || !std::isfinite(rho) || !std::isfinite(h)) return "bad values";
+    }
+  } catch (const error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a near-vacuum region: a dense cube in a box 10^4 times less dense") {
+  ParticleArrays a = lattice(10, 0.3, 0.7);
+  ParticleArrays sparse = lattice(4, 0.0, 1.0);  // 64 particles of mass 1/64 over the whole box...
+  for (std::size_t p = 0; p < sparse.mass.size(); ++p) {
+    const double* x = &sparse.position[3 * p];
+    if (x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.3 && x[1] < 0.7 && x[2] > 0.3 && x[2] < 0.7) continue;
+    a.position.insert(a.position.end(), x, x + 3);
+    a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
+    a.mass.push_back(1e-4 / 64);  // ...at 1e-4 of the cube's density
+    a.internal_energy.push_back(1.5);
+  }
+  const std::string r = run(a, 20);
+  MESSAGE("near vacuum: ", r.empty() ? "ran 20 steps" : r);
+  CHECK(r.empty());
+}
+
+TEST_CASE("particles piling up in a corner") {
+  // Every particle falls towards the corner (0.05, 0.05, 0.05) at unit speed in a periodic box.
+  ParticleArrays a = lattice(10, 0.0, 1.0, 1e-3);
+  for (std::size_t p = 0; p < a.mass.size(); ++p) {
+    double r2 = 0, dx[3];
+    for (int d = 0; d < 3; ++d) {
+      dx[d] = 0.05 - a.position[3 * p + d];
+      r2 += dx[d] * dx[d];
+    }
+    for (int d = 0; d < 3; ++d) a.velocity[3 * p + d] = r2 > 0 ? dx[d] / std::sqrt(r2) : 0.0;
+  }
+  const std::string r = run(a, 60);
+  MESSAGE("corner pile-up: ", r.empty() ? "ran 60 steps" : r);
+  CHECK(r.empty());
+}
+
+TEST_CASE("a particle whose h is near the cell size: one particle far from a clump") {
+  ParticleArrays a = lattice(8, 0.1, 0.3);
+  a.position.insert(a.position.end(), {0.8, 0.8, 0.8});  // alone: its h grows to reach the clump
+  a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
+  a.mass.push_back(a.mass.front());
+  a.internal_energy.push_back(1.5);
+  const std::string r = run(a, 10);
+  MESSAGE("isolated particle: ", r.empty() ? "ran 10 steps" : r);
+  // Either it runs (h found within the box) or it stops, naming the particle.
+  CHECK((r.empty() || r.find("particle ID 513") != std::string::npos));
+}
+
+TEST_CASE("all particles at one point stop with a message naming a particle") {
+  ParticleArrays a;
+  for (int p = 0; p < 50; ++p) {
+    a.position.insert(a.position.end(), {0.5, 0.5, 0.5});
+    a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
+    a.mass.push_back(1.0);
+    a.internal_energy.push_back(1.0);
+  }
+  const std::string r = run(a, 1);
+  MESSAGE("one point: ", r);
+  CHECK(r.find("particle ID") != std::string::npos);
+}
