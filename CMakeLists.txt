@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Everything is hidden but the public API (SPHTASK_API), so libsphtask exports nothing internal.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -13,6 +16,10 @@ option(SPHTASK_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(SPHTASK_WERROR "Treat warnings as errors" OFF)
 option(SPHTASK_TESTS "Build the tests" ON)
 set(SPHTASK_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | empty")
+
+include(GNUInstallDirs)
+# Installed binaries find libsphtask next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)

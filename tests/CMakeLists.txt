@@ -19,6 +19,7 @@ endfunction()
 set(SPHTASK_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "SWIFT reference data")
 
 add_subdirectory(io)
+add_subdirectory(api)
 add_subdirectory(unit)
 add_subdirectory(physics)
 add_subdirectory(cli)

@@ -1,2 +1,3 @@
 add_executable(sphtask sphtask_main.cpp default_scene.cpp)
-target_link_libraries(sphtask PRIVATE sphtask::engine sphtask_flags CLI11::CLI11 fmt::fmt)
+target_link_libraries(sphtask PRIVATE sphtask::sphtask sphtask_flags CLI11::CLI11 fmt::fmt)
+install(TARGETS sphtask RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

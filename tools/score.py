@@ -16,6 +16,10 @@ sedov   exact Sedov-Taylor solution (tools/exact/sedov.py) for E (default 1), rh
           by the exact post-shock (peak) value of q: rho0 (gamma+1)/(gamma-1), P(R-), v_r(R-);
         R_shock_ratio = radius of the density peak of the binned radial profile (mean density
           in shells of width --bin, default half the mean spacing) / exact R_shock;
+        R_front_ratio = the front radius / exact R_shock: going outwards from the peak, where the
+          binned density falls to half way between the peak and the ambient density rho0 (linear
+          interpolation between bins). SPH smooths the shock over ~2 h, so the peak sits behind
+          the shock (inside R_shock); the front radius is the fairer position of the shock;
         rho_peak, rho_peak_ratio = that peak density and its ratio to (gamma+1)/(gamma-1) rho0;
         E_ratio = sum m (v^2/2 + u) / (E + P0 V / (gamma - 1)).
 noh     exact Noh solution (tools/exact/noh.py), unit inflow, rho0 = 1; valid for r < r_valid =
@@ -167,6 +171,17 @@ def score_sod(snap, x0=0.5, xmin=0.25, xmax=0.75, gamma=5 / 3):
             "L1_v": float(np.mean(np.abs(snap["v"][sel, 0] - u)))}
 
 
+def front_radius(rb, qb, k, q_ambient):
+    """Outwards from the peak bin k, the radius where the binned qb falls to (qb[k] + q_ambient) / 2
+    (linear interpolation between bin centres; the last bin centre if it never falls that far)."""
+    half = 0.5 * (qb[k] + q_ambient)
+    for j in range(k + 1, len(rb)):
+        if qb[j] <= half:
+            f = (qb[j - 1] - half) / (qb[j - 1] - qb[j])
+            return float(rb[j - 1] + f * (rb[j] - rb[j - 1]))
+    return float(rb[-1])
+
+
 def score_sedov(snap, E=1.0, P0=1e-6, gamma=5 / 3, bin_width=None):
     need_dim(snap, (2, 3), "sedov")
     need(snap, "m", "u")
@@ -187,13 +202,15 @@ def score_sedov(snap, E=1.0, P0=1e-6, gamma=5 / 3, bin_width=None):
     w = bin_width or 0.5 * mean_spacing(snap)
     rb, rhob, _ = binned(r, snap["rho"], w, 1.5 * R)
     k = int(np.argmax(rhob))
+    r_front = front_radius(rb, rhob, k, rho0)
     e_tot = float(np.sum(snap["m"] * (0.5 * np.sum(snap["v"] ** 2, axis=1) + snap["u"])))
     e_exp = E + P0 * V / (gamma - 1)
     return {"t": t, "n": int(sel.sum()), "N": len(r), "R_shock_exact": R, "xi0": s.xi0,
             "L1_rho": float(np.mean(np.abs(snap["rho"][sel] - rho_e)) / rho_s),
             "L1_P": float(np.mean(np.abs(snap["P"][sel] - P_e)) / P_s),
             "L1_vr": float(np.mean(np.abs(vr[sel] - v_e)) / v_s),
-            "R_shock": float(rb[k]), "R_shock_ratio": float(rb[k] / R), "bin": w,
+            "R_shock": float(rb[k]), "R_shock_ratio": float(rb[k] / R),
+            "R_front": r_front, "R_front_ratio": r_front / R, "bin": w,
             "rho_peak": float(rhob[k]), "rho_peak_ratio": float(rhob[k] / rho_s),
             "E_total": e_tot, "E_ratio": e_tot / e_exp}
 
@@ -326,7 +343,7 @@ def build_parser():
     p["sedov"].add_argument("--E", type=float, default=1.0, help="blast energy (default 1)")
     p["sedov"].add_argument("--P0", type=float, default=1e-6, help="ambient pressure (default 1e-6)")
     p["sedov"].add_argument("--bin", type=float, default=None,
-                            help="radial bin width for the peak (default half the mean spacing)")
+                            help="radial bin width for the peak and front radius (default half the mean spacing)")
     p["gresho"].add_argument("--bin", type=float, default=0.02, help="radial bin width (default 0.02)")
     p["kh"].add_argument("--window", type=float, nargs=2, default=(0.1, 0.5), metavar=("T0", "T1"),
                          help="fit window in time (default 0.1 0.5)")

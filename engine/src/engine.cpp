@@ -37,7 +37,7 @@ struct EngineState {
   bool recording = false;
   tbb::task_arena arena;
   std::unique_ptr<tasks::HydroSolver> solver;
-  mutable std::vector<double> derived;  // storage behind field("u") / field("P") views
+  mutable std::vector<double> derived_u, derived_P;  // storage behind the field("u") / field("P") views
 
   // With initialise false only the cells and the graph are built (a dry run).
   EngineState(const Config& c, io::InitialConditions ic, bool initialise = true)
@@ -224,7 +224,7 @@ FieldView Engine::field(std::string_view name) const {
   const tasks::Particles& p = impl_->particles();
   const std::size_t n = p.size();
   if (name == "u" || name == "P") {
-    auto& out = impl_->derived;
+    auto& out = name == "u" ? impl_->derived_u : impl_->derived_P;
     out.resize(n);
     const double g = impl_->config.eos.gamma;
     for (std::size_t i = 0; i < n; ++i)
@@ -233,11 +233,14 @@ FieldView Engine::field(std::string_view name) const {
     return {name, 1, {out.data(), nullptr, nullptr}, n};
   }
   FieldView view;
+  bool unused = false;
   p.for_each_field([&](const tasks::FieldInfo& info, std::span<const tasks::Particles::Column* const> cols) {
     if (info.name != name) return;
+    unused = cols[0]->empty();
     view = {info.name, info.ncomp, {}, n};
     for (int k = 0; k < info.ncomp; ++k) view.data[k] = cols[k]->data();
   });
+  if (unused) throw error(fmt::format("field '{}' is not used by this scene's scheme", name));
   if (!view.data[0]) throw error(fmt::format("no field named '{}'", name));
   return view;
 }
@@ -247,8 +250,8 @@ std::span<const std::int64_t> Engine::ids() const { return impl_->particles().id
 std::vector<std::string> Engine::field_names() const {
   std::vector<std::string> names;
   impl_->particles().for_each_field(
-      [&](const tasks::FieldInfo& info, std::span<const tasks::Particles::Column* const>) {
-        names.emplace_back(info.name);
+      [&](const tasks::FieldInfo& info, std::span<const tasks::Particles::Column* const> cols) {
+        if (!cols[0]->empty()) names.emplace_back(info.name);  // optional fields of other schemes
       });
   names.emplace_back("u");
   names.emplace_back("P");

@@ -13,24 +13,27 @@
 #include <string_view>
 #include <vector>
 
+#include <sphtask/export.hpp>
+#include <sphtask/version.hpp>
+
 namespace sphtask {
 
 // Everything the library throws derives from error; the message is one line that names the file,
 // field and particle (or the step, particle and quantity at run time).
-struct error : std::runtime_error {
+struct SPHTASK_API error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-struct input_error : error {  // bad initial conditions, arrays or settings
+struct SPHTASK_API input_error : error {  // bad initial conditions, arrays or settings
   using error::error;
 };
-struct physics_error : error {  // numerical trouble while running
+struct SPHTASK_API physics_error : error {  // numerical trouble while running
   using error::error;
 };
-struct output_error : error {  // a snapshot could not be written
+struct SPHTASK_API output_error : error {  // a snapshot could not be written
   using error::error;
 };
 
-std::string_view version();
+SPHTASK_API std::string_view version();  // SPHTASK_VERSION_STRING of the library in use
 
 inline constexpr double unlimited = std::numeric_limits<double>::infinity();
 
@@ -158,20 +161,20 @@ struct Scene {
 // Reads a SWIFT-style YAML parameter file (sections SPH, EoS, TimeIntegration, Snapshots,
 // InitialConditions, ExternalPotential, Scheduler), then applies overrides "Section:key=value" in
 // order. Unknown keys, bad values and keys given twice throw input_error naming the key.
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+SPHTASK_API Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 // The same overrides on a scene in memory (e.g. the defaults).
-void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
+SPHTASK_API void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
 // Every parameter with its value, as YAML: what a run writes beside its snapshots.
-std::string to_yaml(const Scene& scene);
+SPHTASK_API std::string to_yaml(const Scene& scene);
 // Every "Section:key" the parameter file knows.
-std::vector<std::string> parameter_names();
+SPHTASK_API std::vector<std::string> parameter_names();
 
 struct RunObserver {
   std::function<void(const StepInfo&)> on_step;
   std::function<void(const std::string& path, double time)> on_snapshot;
 };
 
-class Engine {
+class SPHTASK_API Engine {
  public:
   static Engine from_file(const std::string& path, const Config& config = {});
   static Engine from_arrays(const ParticleArrays& particles, const Config& config = {});
@@ -224,13 +227,13 @@ struct DryRun {
   std::size_t particle_bytes = 0;   // field arrays
   std::size_t predicted_bytes = 0;  // arrays, cells, graph and sort buffers (the peak of a run, roughly)
 };
-DryRun dry_run(const std::string& ic_path, const Config& config = {});
-DryRun dry_run(const ParticleArrays& particles, const Config& config = {});
+SPHTASK_API DryRun dry_run(const std::string& ic_path, const Config& config = {});
+SPHTASK_API DryRun dry_run(const ParticleArrays& particles, const Config& config = {});
 
 // Lets this process run up to n threads (e.g. -t 4 on a 2-core machine, to test determinism).
 // Without one, an engine asking for more threads than cores gets as many as there are cores.
 // Keep it alive while engines run; the limit is process-wide, so only applications create it.
-class ThreadAllowance {
+class SPHTASK_API ThreadAllowance {
  public:
   explicit ThreadAllowance(int n);
   ~ThreadAllowance();
