@@ -13,6 +13,7 @@ namespace sphtask::tasks {
 template <int D> struct Bounds {
   std::array<double, D> lo, hi;  // bounding box of the positions (lo > hi when empty)
   double support = 0;            // largest kernel support gamma_K h
+  int active = 0;                // particles active in this fire (individual time steps)
 };
 
 // Bounding box of particles [begin, end); support from their h.

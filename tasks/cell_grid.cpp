@@ -231,6 +231,33 @@ template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>:
   return out;
 }
 
+template <int D> std::vector<int> CellGrid<D>::block_neighbours(int b) const {
+  std::array<int, D> c;
+  for (int d = D - 1, r = b; d >= 0; --d) {
+    c[d] = r % nb_[d];
+    r /= nb_[d];
+  }
+  std::vector<int> out;
+  const int total = static_cast<int>(std::pow(3, D));
+  for (int k = 0; k < total; ++k) {
+    int id = 0, r = k;
+    bool outside = false;
+    std::array<int, D> o;
+    for (int d = D - 1; d >= 0; --d) {
+      o[d] = c[d] + r % 3 - 1;
+      r /= 3;
+      if (o[d] < 0 || o[d] >= nb_[d]) {
+        outside = true;
+        o[d] = (o[d] + nb_[d]) % nb_[d];
+      }
+    }
+    if (outside && !region_.periodic) continue;
+    for (int d = 0; d < D; ++d) id = id * nb_[d] + o[d];
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  }
+  return out;
+}
+
 template class CellGrid<1>;
 template class CellGrid<2>;
 template class CellGrid<3>;

@@ -77,6 +77,9 @@ template <int D> class CellGrid {
   // shifts are distinct periodic images.
   std::vector<std::pair<int, std::array<double, D>>> stencil(int c) const;
 
+  // The blocks within one block of b (b itself included), each once.
+  std::vector<int> block_neighbours(int b) const;
+
   // Pair tasks in their fixed global (chain) order.
   const std::vector<PairTask<D>>& pair_tasks() const { return tasks_; }
 

@@ -24,6 +24,7 @@ struct GhostParams {
   double alpha;         // constant viscosity alpha (when particles carry no alpha of their own)
   bool balsara;         // multiply alpha by the Balsara factor (needs the curl)
   bool conduction;      // keep u_pred and P for the conduction term
+  bool bins;            // individual time steps: only particles flagged active
 };
 
 struct GhostReport {
@@ -63,6 +64,8 @@ GhostReport ghost_block(const CellGrid<K::dim>& grid, std::vector<Bounds<K::dim>
     p.pterm[i] = f.pterm;
     p.c[i] = f.c;
     p.visc[i] = f.visc;
+    p.f[i] = f.f;
+    if (gp.bins) p.min_ngb_bin[i] = std::numeric_limits<std::int8_t>::max();
     if (gp.conduction) {
       p.P[i] = f.P;
       p.u_pred[i] = f.P / ((gp.gamma - 1) * s.rho);
@@ -75,6 +78,7 @@ GhostReport ghost_block(const CellGrid<K::dim>& grid, std::vector<Bounds<K::dim>
   const int c0 = grid.block_first_cell(block), c1 = grid.block_first_cell(block + 1);
   for (int c = c0; c < c1; ++c)
     for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
+      if (gp.bins && !p.active[i]) continue;
       const DensitySums<D> s = end_density<K>(dv.load(i), p.m[i], p.h[i]);
       HBracket bracket;
       const HStep step = h_iteration_step<D>(s, p.h[i], bracket, gp.eta, gp.tolerance, h_limit);

@@ -9,6 +9,7 @@
 #include "tasks/ghost.hpp"
 #include "tasks/interactions.hpp"
 #include "tasks/physics/integrator.hpp"
+#include "tasks/time_bins.hpp"
 
 namespace sphtask::tasks {
 
@@ -17,12 +18,19 @@ namespace {
 // What each block node reports; one writer per field per fire, padded against false sharing.
 struct alignas(64) BlockSlot {
   double drift_since_sort = 0;  // bound on any particle's displacement since the last sort
+  double predicted_to = 0;      // time the block's h, rho and pressure terms were predicted to
   GhostReport ghost;
-  double dt_min = 0;
+  double dt_min = 0;            // shortest time step wanted by a particle updated in the last step
   std::uint32_t dt_particle = 0;
+  std::int64_t next_end = 0;    // earliest tick at which a particle's step ends
+  int min_bin = 0, max_bin = 0; // bins in the block (valid where next_end is)
+  int woken = 0;                // particles the limiter woke up: their steps end at the next step
+  std::uint32_t active = 0;     // particles updated in this step
   double h_max = 0, v_max = 0, a_max = 0;
   std::int64_t bad = -1;        // first particle with a non-finite or unphysical value
   const char* bad_what = "";
+  std::int64_t slow = -1;       // first particle whose time step fell below dt_min
+  double slow_dt = 0;
 };
 
 template <class K> class Solver final : public HydroSolver {
@@ -31,28 +39,33 @@ template <class K> class Solver final : public HydroSolver {
  public:
   Solver(Particles particles, const HydroParams& params)
       : prm_(params), p_(std::move(particles)), curl_(params.viscosity != ViscosityModel::constant),
-        conduction_(params.conduction_alpha > 0) {
+        conduction_(params.conduction_alpha > 0), bins_(!params.global_time_step), t0_(params.time_begin),
+        time_(params.time_begin) {
     // Only the fields this scheme uses are allocated.
     if (prm_.viscosity == ViscosityModel::morris_monaghan) p_.allocate_optional("alpha", prm_.alpha_switch.alpha_min);
     if (conduction_) {
       p_.allocate_optional("u_pred");
       p_.allocate_optional("P");
     }
-    force_params_ = {prm_.viscosity_params, prm_.conduction_alpha};
+    force_params_ = {prm_.viscosity_params, prm_.conduction_alpha, bins_ ? prm_.max_bin_difference : -1};
+    tick_ = tick_for(first_step_estimate());
   }
 
   StepReport initialise(bool entropy_given) override {
     double h_max = *std::max_element(p_.h.begin(), p_.h.end());
     for (int attempt = 0;; ++attempt) {
       regrid(physics::kernel_gamma<K> * h_max * prm_.cell_margin);
-      dt_ = 0;
+      begin_fire(time_, /*sync=*/true);
+      initial_ = true;
       entropy_from_u_ = !entropy_given;
       h_cell_limit_ = grid_->min_cell_width() / physics::kernel_gamma<K>;
       graph_->fire(false);
       StepReport rep = report();
       if (rep.h_capped == 0) {
         if (entropy_from_u_) p_.A = p_.A_pred;
-        entropy_from_u_ = false;
+        entropy_from_u_ = initial_ = false;
+        end_fire();
+        rep = report();
         rep.regridded = true;
         return rep;
       }
@@ -66,9 +79,16 @@ template <class K> class Solver final : public HydroSolver {
     regrid(physics::kernel_gamma<K> * *std::max_element(p_.h.begin(), p_.h.end()) * prm_.cell_margin);
   }
 
-  StepReport step(double dt, std::int64_t step, bool record) override {
+  StepReport step(double t_limit, std::int64_t step, bool record) override {
     using physics::kernel_gamma;
     step_ = step;
+    // The step ends when the first particle's time step does, or at t_limit if that comes first:
+    // then every step is cut to end there and all particles synchronise.
+    const double t_natural = t0_ + static_cast<double>(ti_next_) * tick_;
+    const bool sync = t_limit <= t_natural + 1e-14 * std::fabs(t_natural);
+    const double t_end = sync ? t_limit : t_natural;
+    const double dt = t_end - time_;
+
     double drifted = 0, h_max = 0, v_max = 0, a_max = 0;
     for (const BlockSlot& s : slots_) {
       drifted = std::max(drifted, s.drift_since_sort);
@@ -83,6 +103,7 @@ template <class K> class Solver final : public HydroSolver {
     bool sorted = false, regridded = false;
     if (!fits(drifted + this_drift)) {
       sorted = true;
+      predict_all();  // particles change blocks: bring every block's predictions to now
       if (!fits(this_drift) || cells_could_halve(support, this_drift) || !inside_region()) {
         regrid(prm_.cell_margin * support + 2 * this_drift);
         regridded = true;
@@ -91,12 +112,15 @@ template <class K> class Solver final : public HydroSolver {
       }
       drifted = 0;
     }
-    dt_ = dt;
+    begin_fire(t_end, sync);
     h_cell_limit_ = (grid_->min_cell_width() - 2 * (drifted + this_drift)) / kernel_gamma<K>;
     graph_->fire(record);
     // Particles capped at h_cell_limit_ keep fewer neighbours than the target for this one step
     // (reported); their h now fills the cells, so the next step re-grids.
     StepReport rep = report();
+    end_fire();
+    rep = report();
+    rep.dt = dt;
     rep.sorted = sorted;
     rep.regridded = regridded;
     return rep;
@@ -163,13 +187,34 @@ template <class K> class Solver final : public HydroSolver {
     }
     slots_.assign(grid_->num_blocks(), BlockSlot{});
     bounds_.assign(grid_->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
+    neighbours_.clear();
+    for (int b = 0; b < grid_->num_blocks(); ++b) neighbours_.push_back(grid_->block_neighbours(b));
     sort();
     build_graph();
   }
 
+  // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
   void sort() {
     grid_->sort(p_);
-    for (BlockSlot& s : slots_) s.drift_since_sort = 0;
+    block_active_prev_.assign(grid_->num_blocks(), 1);  // which blocks hold starting steps is unknown now
+    for (int b = 0; b < grid_->num_blocks(); ++b) {
+      BlockSlot& s = slots_[b];
+      s.drift_since_sort = 0;
+      s.predicted_to = time_;
+      summarise_bins(b);
+      s.h_max = s.v_max = s.a_max = 0;
+      const Range r = block_range(b);
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        double v2 = 0, a2 = 0;
+        for (int d = 0; d < D; ++d) {
+          v2 += p_.v[d][i] * p_.v[d][i];
+          a2 += p_.a[d][i] * p_.a[d][i];
+        }
+        s.h_max = std::max(s.h_max, p_.h[i]);
+        s.v_max = std::max(s.v_max, std::sqrt(v2));
+        s.a_max = std::max(s.a_max, std::sqrt(a2));
+      }
+    }
   }
 
   Range block_range(int b) const { return {grid_->block_begin(b), grid_->block_end(b)}; }
@@ -179,69 +224,224 @@ template <class K> class Solver final : public HydroSolver {
     topo.num_blocks = grid_->num_blocks();
     for (const PairTask<D>& t : grid_->pair_tasks()) topo.pair_task_blocks.push_back(t.touched);
     GraphBodies bodies;
-    bodies.kick1 = [this](int b) { kick(b); };
+    bodies.kick1 = [this](int b) { kick1(b); };
     bodies.drift = [this](int b) { drift(b); };
     bodies.density = [this](int t) { density(t); };
     bodies.ghost = [this](int b) { ghost(b); };
     bodies.force = [this](int t) { force(t); };
-    bodies.kick2 = [this](int b) { end_force_and_kick(b); };
+    bodies.kick2 = [this](int b) { kick2(b); };
     bodies.timestep = [this](int b) { timestep(b); };
     bodies.collect = [this] { collect(); };
     graph_ = std::make_unique<TaskGraph>(topo, std::move(bodies));
     ++graph_builds_;
   }
 
+  // ---- the time line ---------------------------------------------------------------------------
+
+  // An estimate of the first Courant step from the initial conditions, to place the tick.
+  double first_step_estimate() const {
+    double dt = std::numeric_limits<double>::infinity();
+    const double g = prm_.gamma;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double c = std::sqrt(g * (g - 1) * p_.A[i]);  // A holds u before the first pass
+      double v = 0;
+      for (int d = 0; d < D; ++d) v += p_.v[d][i] * p_.v[d][i];
+      dt = std::min(dt, physics::kernel_gamma<K> * prm_.cfl * p_.h[i] / (c + std::sqrt(v) + 1e-300));
+    }
+    return std::isfinite(dt) ? dt : 1.0;
+  }
+
+  double t_begin(std::uint32_t i) const { return t0_ + static_cast<double>(p_.ti_begin[i]) * tick_; }
+
+  double full_step(std::uint32_t i) const { return static_cast<double>(bin_length(p_.bin[i])) * tick_; }
+
+  // A step cut short to end with this one: woken by the limiter, or synchronised at t_limit.
+  bool is_cut(std::uint32_t i) const {
+    return p_.wake[i] || (sync_ && static_cast<double>(p_.ti_begin[i] + bin_length(p_.bin[i])) > ti_sync_ + 0.5);
+  }
+
+  // The length of particle i's current step: 2^bin ticks, or up to the end of this step if cut.
+  double step_length(std::uint32_t i) const { return is_cut(i) ? t_end_ - t_begin(i) : full_step(i); }
+
+  bool is_active(std::uint32_t i) const {
+    return sync_ || p_.wake[i] || p_.ti_begin[i] + bin_length(p_.bin[i]) == ti_end_;
+  }
+
+  // Before a fire: which blocks have particles to update (active), to open a new step (starting),
+  // and which must be drifted, predicted and bounded because an active block is next to them.
+  void begin_fire(double t_end, bool sync) {
+    sync_ = sync;
+    t_end_ = t_end;
+    dt_ = t_end - time_;
+    ti_end_ = sync ? std::numeric_limits<std::int64_t>::max() : ti_next_;
+    ti_sync_ = (t_end - t0_) / tick_;
+    const int nb = grid_->num_blocks();
+    block_active_.assign(nb, 0);
+    block_needed_.assign(nb, 0);
+    for (int b = 0; b < nb; ++b)
+      block_active_[b] = sync || !bins_ || slots_[b].next_end == ti_end_ || slots_[b].woken > 0;
+    for (int b = 0; b < nb; ++b)
+      if (block_active_[b])
+        for (int n : neighbours_[b]) block_needed_[n] = 1;
+    block_starting_.swap(block_active_prev_);
+    if (block_starting_.size() != static_cast<std::size_t>(nb)) block_starting_.assign(nb, 1);
+  }
+
+  // After a fire: the time line moves on; at a synchronisation it restarts from zero there.
+  void end_fire() {
+    time_ = t_end_;
+    if (sync_) {
+      t0_ = t_end_;
+      ti_cur_ = 0;
+    } else {
+      ti_cur_ = ti_end_;
+    }
+    block_active_prev_ = block_active_;
+  }
+
+  // Brings every block's predicted h, rho and pressure terms to the current time (before a sort).
+  void predict_all() {
+    for (int b = 0; b < grid_->num_blocks(); ++b) predict(b, time_);
+  }
+
+  // Predicted state of the inactive particles of block b at time t (SWIFT's hydro_predict_extra):
+  // h and rho from the last velocity divergence, the pressure terms from the predicted entropy.
+  void predict(int b, double t) {
+    BlockSlot& s = slots_[b];
+    const double dt = t - s.predicted_to;
+    s.predicted_to = t;
+    if (dt == 0) return;
+    const Range r = block_range(b);
+    const double g = prm_.gamma;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      p_.h[i] = std::min(physics::predict_h<D>(p_.h[i], p_.div_v[i], dt), h_cell_limit_);
+      p_.rho[i] *= std::exp(-p_.div_v[i] * dt);
+      const double P = physics::pressure_from_entropy(p_.A_pred[i], p_.rho[i], g);
+      p_.pterm[i] = p_.f[i] * P / (p_.rho[i] * p_.rho[i]);
+      p_.c[i] = physics::sound_speed(P, p_.rho[i], g);
+      if (conduction_) {
+        p_.P[i] = P;
+        p_.u_pred[i] = P / ((g - 1) * p_.rho[i]);
+      }
+    }
+  }
+
+  // The bins a particle may take for the step starting at tick `origin`: its Courant bin, no
+  // longer than dt_max, within max_bin_difference of its smallest neighbour bin, and aligned.
+  int choose_bin(std::uint32_t i, double dt, std::int64_t origin) const {
+    int b = bin_for(std::min(dt, prm_.dt_max), tick_);
+    // (In the first pass the neighbours' bins are not set yet; wake-ups correct any mismatch.)
+    if (bins_ && !initial_ && prm_.max_bin_difference >= 0 &&
+        p_.min_ngb_bin[i] != std::numeric_limits<std::int8_t>::max())
+      b = std::min(b, p_.min_ngb_bin[i] + prm_.max_bin_difference);
+    return std::min(b, aligned_bin_limit(origin));
+  }
+
+  void summarise_bins(int b) {
+    BlockSlot& s = slots_[b];
+    const Range r = block_range(b);
+    s.next_end = std::numeric_limits<std::int64_t>::max();
+    s.woken = 0;
+    s.min_bin = max_bin;
+    s.max_bin = 0;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      s.next_end = std::min(s.next_end, p_.ti_begin[i] + bin_length(p_.bin[i]));
+      s.woken += p_.wake[i];
+      s.min_bin = std::min<int>(s.min_bin, p_.bin[i]);
+      s.max_bin = std::max<int>(s.max_bin, p_.bin[i]);
+    }
+  }
+
   // ---- node bodies --------------------------------------------------------------------------
 
-  void kick(int b) {
-    if (dt_ == 0) return;
+  // Opens the steps that start now (a half kick over the new step) and shortens the opening kick
+  // of steps cut short this time (SWIFT's time-step limiter correction).
+  void kick1(int b) {
+    if (dt_ == 0 || !(block_starting_[b] || block_active_[b])) return;
     const Range r = block_range(b);
-    for (int d = 0; d < D; ++d)
-      for (std::uint32_t i = r.begin; i < r.end; ++i) p_.v[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt_);
     for (std::uint32_t i = r.begin; i < r.end; ++i) {
-      // Conduction can cool: never lose more than half the entropy in a half step (as SWIFT).
-      const double dA = conduction_ ? std::max(p_.Adot[i] * 0.5 * dt_, -0.5 * p_.A[i]) : p_.Adot[i] * 0.5 * dt_;
-      p_.A[i] += dA;
+      if (!bins_) p_.bin[i] = static_cast<std::int8_t>(global_bin_);
+      const bool starting = p_.ti_begin[i] == ti_cur_;
+      const bool cut = is_cut(i);
+      if (!starting && !cut) continue;
+      // starting: half a kick over the step; cut: the opening half kick becomes half the cut step
+      const double kick = starting ? step_length(i) : step_length(i) - full_step(i);
+      kick_particle(i, kick);
     }
+  }
+
+  // v += a dt/2, A += Adot dt/2 (and the viscosity switch's alpha).
+  void kick_particle(std::uint32_t i, double dt) {
+    for (int d = 0; d < D; ++d) p_.v[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt);
+    // Conduction can cool: never lose more than half the entropy in a half step (as SWIFT).
+    const double dA = conduction_ ? std::max(p_.Adot[i] * 0.5 * dt, -0.5 * p_.A[i]) : p_.Adot[i] * 0.5 * dt;
+    p_.A[i] += dA;
     if (!p_.alpha.empty()) {
       const physics::ViscositySwitch& sw = prm_.alpha_switch;
-      for (std::uint32_t i = r.begin; i < r.end; ++i) {
-        const double rate = physics::alpha_rate(p_.alpha[i], p_.div_v[i], p_.h[i], p_.c[i], sw);
-        p_.alpha[i] = std::clamp(physics::half_kick(p_.alpha[i], rate, dt_), sw.alpha_min, sw.alpha_max);
-      }
+      const double rate = physics::alpha_rate(p_.alpha[i], p_.div_v[i], p_.h[i], p_.c[i], sw);
+      p_.alpha[i] = std::clamp(physics::half_kick(p_.alpha[i], rate, dt), sw.alpha_min, sw.alpha_max);
     }
   }
 
   void drift(int b) {
     const Range r = block_range(b);
-    const DensityView<D> dv(p_);
     double v2_max = 0;
     for (std::uint32_t i = r.begin; i < r.end; ++i) {
       double v2 = 0;
       for (int d = 0; d < D; ++d) {
         p_.x[d][i] = physics::drift(p_.x[d][i], p_.v[d][i], dt_);
-        p_.v_pred[d][i] = physics::half_kick(p_.v[d][i], p_.a[d][i], dt_);
         v2 += p_.v[d][i] * p_.v[d][i];
       }
       v2_max = std::max(v2_max, v2);
-      p_.A_pred[i] = std::max(physics::half_kick(p_.A[i], p_.Adot[i], dt_), 0.5 * p_.A[i]);
-      p_.h[i] = std::min(physics::predict_h<D>(p_.h[i], p_.div_v[i], dt_), h_cell_limit_);
-      dv.clear(i);
     }
     slots_[b].drift_since_sort += std::sqrt(v2_max) * dt_;
+    if (!block_needed_[b]) return;  // no active particle near: predictions wait (predict() catches up)
+
+    const DensityView<D> dv(p_);
+    std::uint32_t active = 0;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      const bool on = is_active(i);
+      p_.active[i] = on;
+      active += on;
+      // v~ and A~ at the end of this step: from the step's middle, where the last kick left them.
+      const double to_end = t_end_ - (t_begin(i) + 0.5 * step_length(i));
+      for (int d = 0; d < D; ++d) p_.v_pred[d][i] = p_.v[d][i] + p_.a[d][i] * to_end;
+      p_.A_pred[i] = std::max(p_.A[i] + p_.Adot[i] * to_end, 0.5 * p_.A[i]);
+    }
+    // h, rho and pressure of the inactive particles at the end of the step; the active ones get
+    // their density anew (their predicted h is the iteration's first guess).
+    predict(b, t_end_);
+    for (std::uint32_t i = r.begin; i < r.end; ++i)
+      if (p_.active[i]) dv.clear(i);
+    slots_[b].active = active;
     for (int c = grid_->block_first_cell(b); c < grid_->block_first_cell(b + 1); ++c)
-      for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
-        bounds_[c * CellGrid<D>::subcells + sub] =
-            bounds_of<K>(p_, grid_->subcell_begin(c, sub), grid_->subcell_end(c, sub));
+      for (int sub = 0; sub < CellGrid<D>::subcells; ++sub) {
+        const std::uint32_t i0 = grid_->subcell_begin(c, sub), i1 = grid_->subcell_end(c, sub);
+        Bounds<D>& bb = bounds_[c * CellGrid<D>::subcells + sub];
+        bb = bounds_of<K>(p_, i0, i1);
+        for (std::uint32_t i = i0; i < i1; ++i) bb.active += p_.active[i];
+      }
+  }
+
+  bool task_active(int t) const {
+    for (int b : grid_->pair_tasks()[t].touched)
+      if (block_active_[b]) return true;
+    return false;
   }
 
   void density(int t) {
+    if (!task_active(t)) return;
     const DensityView<D> dv(p_);
     const PairTask<D>& task = grid_->pair_tasks()[t];
-    curl_ ? density_pair_task<K, true>(*grid_, bounds_, dv, task) : density_pair_task<K, false>(*grid_, bounds_, dv, task);
+    if (bins_)
+      curl_ ? density_pair_task<K, true, true>(*grid_, bounds_, dv, task)
+            : density_pair_task<K, false, true>(*grid_, bounds_, dv, task);
+    else
+      curl_ ? density_pair_task<K, true>(*grid_, bounds_, dv, task) : density_pair_task<K, false>(*grid_, bounds_, dv, task);
   }
 
   void ghost(int b) {
+    if (!block_active_[b]) return;
     const GhostParams gp{prm_.eta,
                          prm_.h_tolerance,
                          prm_.gamma,
@@ -251,97 +451,152 @@ template <class K> class Solver final : public HydroSolver {
                          entropy_from_u_,
                          prm_.alpha,
                          curl_,
-                         conduction_};
+                         conduction_,
+                         bins_};
     slots_[b].ghost = curl_ ? ghost_block<K, true>(*grid_, bounds_, p_, b, gp)
                             : ghost_block<K, false>(*grid_, bounds_, p_, b, gp);
   }
 
   void force(int t) {
+    if (!task_active(t)) return;
     const ForceView<D> fv(p_);
     const PairTask<D>& task = grid_->pair_tasks()[t];
-    conduction_ ? force_pair_task<K, true>(*grid_, bounds_, fv, task, force_params_)
-                : force_pair_task<K, false>(*grid_, bounds_, fv, task, force_params_);
+    if (bins_)
+      conduction_ ? force_pair_task<K, true, true>(*grid_, bounds_, fv, task, force_params_)
+                  : force_pair_task<K, false, true>(*grid_, bounds_, fv, task, force_params_);
+    else
+      conduction_ ? force_pair_task<K, true>(*grid_, bounds_, fv, task, force_params_)
+                  : force_pair_task<K, false>(*grid_, bounds_, fv, task, force_params_);
   }
 
-  void end_force_and_kick(int b) {
+  // Ends the force sums and closes the steps that end now: half a kick over the step just taken.
+  void kick2(int b) {
+    if (!block_active_[b]) return;
     const Range r = block_range(b);
-    for (std::uint32_t i = r.begin; i < r.end; ++i)
+    const bool potential = prm_.potential.type != physics::ExternalPotential::Type::none;
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      if (!p_.active[i]) continue;
       p_.Adot[i] = physics::end_force_entropy_rate(p_.Adot[i], p_.rho[i], prm_.gamma);
-    if (prm_.potential.type != physics::ExternalPotential::Type::none)
-      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      if (potential) {
         const double x[3] = {p_.x[0][i], p_.x[1][i], p_.x[2][i]};
         const auto g = physics::external_acceleration<D>(prm_.potential, x);
         for (int d = 0; d < D; ++d) p_.a[d][i] += g[d];
       }
-    kick(b);
+      if (dt_ > 0) kick_particle(i, step_length(i));
+    }
   }
 
+  // New time steps for the particles just updated; the block's summary for the next step.
   void timestep(int b) {
-    const Range r = block_range(b);
     BlockSlot& s = slots_[b];
-    s.dt_min = std::numeric_limits<double>::infinity();
-    s.h_max = s.v_max = s.a_max = 0;
-    s.bad = -1;
+    if (!block_needed_[b]) return;  // nothing here changed
+    const Range r = block_range(b);
+    if (block_active_[b]) {
+      s.dt_min = std::numeric_limits<double>::infinity();
+      s.h_max = s.v_max = s.a_max = 0;
+      s.bad = s.slow = -1;
+      const std::int64_t origin = sync_ ? 0 : ti_end_;
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        if (!p_.active[i]) continue;
+        double dt = physics::timestep<K>(p_.h[i], p_.v_sig[i], p_.div_v[i], prm_.cfl, prm_.max_volume_change);
+        if (prm_.potential.type == physics::ExternalPotential::Type::point_mass) {
+          const double x[3] = {p_.x[0][i], p_.x[1][i], p_.x[2][i]};
+          dt = std::min(dt, physics::external_timestep<D>(prm_.potential, x));
+        }
+        if (dt < s.dt_min) {
+          s.dt_min = dt;
+          s.dt_particle = i;
+        }
+        const int bin = choose_bin(i, dt, origin);
+        if ((dt < prm_.dt_min || bin < 0) && s.slow < 0) {
+          s.slow = i;
+          s.slow_dt = dt;
+        }
+        p_.bin[i] = static_cast<std::int8_t>(std::max(bin, 0));
+        p_.ti_begin[i] = origin;
+        p_.wake[i] = 0;
+        check_values(s, i);
+      }
+    }
+    summarise_bins(b);
     for (std::uint32_t i = r.begin; i < r.end; ++i) {
-      double dt = physics::timestep<K>(p_.h[i], p_.v_sig[i], p_.div_v[i], prm_.cfl, prm_.max_volume_change);
-      if (prm_.potential.type == physics::ExternalPotential::Type::point_mass) {
-        const double x[3] = {p_.x[0][i], p_.x[1][i], p_.x[2][i]};
-        dt = std::min(dt, physics::external_timestep<D>(prm_.potential, x));
-      }
-      if (dt < s.dt_min) {
-        s.dt_min = dt;
-        s.dt_particle = i;
-      }
       double v2 = 0, a2 = 0;
       for (int d = 0; d < D; ++d) {
         v2 += p_.v[d][i] * p_.v[d][i];
         a2 += p_.a[d][i] * p_.a[d][i];
       }
       s.h_max = std::max(s.h_max, p_.h[i]);
-      s.v_max = std::max(s.v_max, v2);
-      s.a_max = std::max(s.a_max, a2);
-      if (s.bad < 0) {
-        const char* what = !std::isfinite(a2)              ? "acceleration"
-                           : !std::isfinite(v2)            ? "velocity"
-                           : !(p_.rho[i] > 0)              ? "density"
-                           : !(p_.A[i] > 0) || !std::isfinite(p_.A[i]) ? "entropy"
-                           : !std::isfinite(p_.Adot[i])    ? "entropy rate"
-                           : !(p_.h[i] > 0) || !std::isfinite(p_.h[i]) ? "smoothing length"
-                                                           : nullptr;
-        if (what) {
-          s.bad = i;
-          s.bad_what = what;
-        }
-      }
+      s.v_max = std::max(s.v_max, std::sqrt(v2));
+      s.a_max = std::max(s.a_max, std::sqrt(a2));
     }
-    s.v_max = std::sqrt(s.v_max);
-    s.a_max = std::sqrt(s.a_max);
   }
 
-  // The global time step for the next fire: the smallest over the blocks (a min does not depend on
-  // the order, but the loop is in block order anyway).
+  void check_values(BlockSlot& s, std::uint32_t i) {
+    if (s.bad >= 0) return;
+    double v2 = 0, a2 = 0;
+    for (int d = 0; d < D; ++d) {
+      v2 += p_.v[d][i] * p_.v[d][i];
+      a2 += p_.a[d][i] * p_.a[d][i];
+    }
+    const char* what = !std::isfinite(a2)                        ? "acceleration"
+                       : !std::isfinite(v2)                      ? "velocity"
+                       : !(p_.rho[i] > 0)                        ? "density"
+                       : !(p_.A[i] > 0) || !std::isfinite(p_.A[i]) ? "entropy"
+                       : !std::isfinite(p_.Adot[i])              ? "entropy rate"
+                       : !(p_.h[i] > 0) || !std::isfinite(p_.h[i]) ? "smoothing length"
+                                                                 : nullptr;
+    if (what) {
+      s.bad = i;
+      s.bad_what = what;
+    }
+  }
+
+  // The end of the next step: the earliest end of any particle's step (woken ones end then too).
+  // With one shared time step every particle takes the smallest bin, aligned where it starts.
   void collect() {
     dt_next_ = std::numeric_limits<double>::infinity();
-    for (const BlockSlot& s : slots_)
+    std::int64_t next = std::numeric_limits<std::int64_t>::max();
+    int min_bin = max_bin;
+    for (const BlockSlot& s : slots_) {
+      next = std::min(next, s.next_end);
+      min_bin = std::min(min_bin, s.min_bin);
       if (s.dt_min < dt_next_) {
         dt_next_ = s.dt_min;
         dt_limiter_ = s.dt_particle;
       }
+    }
+    const std::int64_t origin = sync_ ? 0 : ti_end_;
+    if (!bins_) {
+      global_bin_ = std::min(min_bin, aligned_bin_limit(origin));
+      next = origin + bin_length(global_bin_);
+    }
+    ti_next_ = next;
   }
 
   // ---- after a fire ---------------------------------------------------------------------------
 
   StepReport report() const {
     StepReport rep;
-    for (const BlockSlot& s : slots_) {
+    rep.min_bin = max_bin;
+    for (int b = 0; b < static_cast<int>(slots_.size()); ++b) {
+      const BlockSlot& s = slots_[b];
+      if (!block_active_[b]) continue;
       if (s.ghost.failed >= 0) fail_ghost(s.ghost);
       if (s.bad >= 0) fail_value(s.bad, s.bad_what);
+      if (s.slow >= 0) fail_slow(s.slow, s.slow_dt);
       rep.ghost_iterations = std::max(rep.ghost_iterations, s.ghost.max_iterations);
       rep.ghost_recomputed += s.ghost.recomputed;
       rep.h_capped += s.ghost.capped;
-      rep.h_max = std::max(rep.h_max, s.h_max);
+      rep.updated += s.active;
     }
-    rep.dt_next = dt_next_;
+    for (const BlockSlot& s : slots_) {
+      rep.h_max = std::max(rep.h_max, s.h_max);
+      rep.min_bin = std::min(rep.min_bin, bins_ ? s.min_bin : global_bin_);
+      rep.max_bin = std::max(rep.max_bin, bins_ ? s.max_bin : global_bin_);
+    }
+    rep.time = time_;
+    rep.synchronised = sync_;
+    rep.dt_next = t0_ + static_cast<double>(ti_next_) * tick_ - time_;
     rep.dt_limiter_id = p_.id[dt_limiter_];
     return rep;
   }
@@ -365,6 +620,12 @@ template <class K> class Solver final : public HydroSolver {
                                    p_.v_sig[i]));
   }
 
+  [[noreturn]] void fail_slow(std::int64_t i, double dt) const {
+    throw PhysicsError(fmt::format("step {}: time step collapse: {} needs dt = {:.3e}, below TimeIntegration:dt_min "
+                                   "= {:.3e} (v_sig={:.6g})",
+                                   step_, describe(i), dt, prm_.dt_min, p_.v_sig[i]));
+  }
+
   [[noreturn]] void fail_capped() const {
     throw PhysicsError(fmt::format(
         "step {}: smoothing lengths keep outgrowing the cells (largest h {:.6g}); too few neighbours in the box?",
@@ -382,11 +643,24 @@ template <class K> class Solver final : public HydroSolver {
   std::vector<Bounds<D>> bounds_;  // per sub-cell: written by drift (boxes) and ghost (supports)
   int graph_builds_ = 0;
   std::int64_t step_ = 0;
+  std::vector<std::vector<int>> neighbours_;  // blocks within one block of each block
+  bool bins_;        // individual time steps (else one shared bin)
+  // the time line: time = t0_ + ticks * tick_; restarts at zero at every synchronisation
+  double t0_, tick_ = 1;
+  double time_;
+  std::int64_t ti_cur_ = 0;
   // inputs of the current fire, read by the node bodies
-  double dt_ = 0;
+  bool sync_ = false;
+  double t_end_ = 0, dt_ = 0;
+  std::int64_t ti_end_ = 0;
+  double ti_sync_ = 0;   // this step's end in ticks (fractional when it ends at an output time)
+  bool initial_ = false; // the first pass, at dt = 0
+  std::vector<std::uint8_t> block_active_, block_needed_, block_starting_, block_active_prev_;
   double h_cell_limit_ = 0;
   bool entropy_from_u_ = false;
   // written by the collect node
+  std::int64_t ti_next_ = 0;
+  int global_bin_ = 0;
   double dt_next_ = 0;
   std::uint32_t dt_limiter_ = 0;
 };

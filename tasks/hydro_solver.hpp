@@ -46,13 +46,24 @@ struct HydroParams {
   physics::ViscosityParams viscosity_params;
   double conduction_alpha = 0;       // artificial conduction (Price 2008); 0: off
   physics::ExternalPotential potential;
+  // Time steps: individual power-of-two bins (default) or one shared bin; the limiter keeps
+  // neighbours within max_bin_difference bins of each other (Saitoh & Makino 2009; < 0: off).
+  double time_begin = 0;
+  bool global_time_step = false;
+  int max_bin_difference = 2;
+  double dt_min = 0, dt_max = std::numeric_limits<double>::infinity();
   int block_particles = 256;         // target particles per block (task granularity)
   double cell_margin = 1.25;         // new cells are this much wider than the largest support
 };
 
 struct StepReport {
-  double dt_next = 0;                // Courant time step for the next step
-  std::int64_t dt_limiter_id = -1;   // particle that sets it
+  double time = 0;                   // after the step
+  double dt = 0;                     // the step's length (the time all active particles moved on)
+  double dt_next = 0;                // the next step's length as the bins stand
+  std::uint64_t updated = 0;         // particles whose step ended here
+  bool synchronised = false;         // every particle's step ended here
+  int min_bin = 0, max_bin = 0;      // time bins in use after the step
+  std::int64_t dt_limiter_id = -1;   // particle with the shortest time step
   int ghost_iterations = 0;          // most density evaluations any particle needed
   std::uint64_t ghost_recomputed = 0;
   std::uint64_t h_capped = 0;        // particles held at the largest h the cells allow
@@ -77,8 +88,10 @@ class HydroSolver {
   virtual StepReport initialise(bool entropy_given) = 0;
   // Only the cell grid and the graph of the first pass (for a dry run); fires nothing.
   virtual void prepare() = 0;
-  // One kick-drift-kick step of length dt; `step` numbers it in diagnostics.
-  virtual StepReport step(double dt, std::int64_t step, bool record_timeline) = 0;
+  // One step: every particle whose time step ends first (or, if t_limit comes before that,
+  // every particle, cut short to end exactly at t_limit) is kicked, drifted, and updated; the
+  // others are drifted and predicted. `step` numbers it in diagnostics.
+  virtual StepReport step(double t_limit, std::int64_t step, bool record_timeline) = 0;
 
   virtual const Particles& particles() const = 0;
   virtual double kernel_gamma() const = 0;  // H / h of the kernel in use

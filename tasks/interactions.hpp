@@ -29,12 +29,13 @@ template <int D> struct DensityView {
   static constexpr int NC = physics::curl_components<D>;
   std::array<const double*, D> x, v;
   const double *m, *h;
+  const std::uint8_t* active;  // with time bins: only active particles' sums are updated
   double *rho, *rho_dh, *wcount, *wcount_dh, *div_v;
   std::array<double*, NC> curl;
 
   explicit DensityView(Particles& p)
-      : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), rho_dh(p.rho_dh.data()), wcount(p.wcount.data()),
-        wcount_dh(p.wcount_dh.data()), div_v(p.div_v.data()) {
+      : m(p.m.data()), h(p.h.data()), active(p.active.data()), rho(p.rho.data()), rho_dh(p.rho_dh.data()),
+        wcount(p.wcount.data()), wcount_dh(p.wcount_dh.data()), div_v(p.div_v.data()) {
     for (int d = 0; d < D; ++d) {
       x[d] = p.x[d].data();
       v[d] = p.v_pred[d].data();
@@ -68,7 +69,9 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 // ci == cj and a zero shift this is the cell with itself (each unordered pair once). With the
 // bounds of cj, particles i out of reach of all of cj are skipped.
 // Curl: also sum the velocity curl (only the Balsara switch needs it).
-template <class K, bool Symmetric, bool Curl = true>
+// Bins: individual time steps; only particles flagged active are updated (inactive ones still
+// count as neighbours).
+template <class K, bool Symmetric, bool Curl = true, bool Bins = false>
 void density_cells(const DensityView<K::dim>& p, Range ci, Range cj, const std::array<double, K::dim>& shift, bool same_cell,
                    const Bounds<K::dim>* far = nullptr) {
   constexpr int D = K::dim;
@@ -83,11 +86,15 @@ void density_cells(const DensityView<K::dim>& p, Range ci, Range cj, const std::
     const double hi_inv = 1.0 / p.h[i];
     const double Hi2 = g2 * p.h[i] * p.h[i];
     if (far && gap2<D>(xi, *far) >= std::max(Hi2, Symmetric ? far->support * far->support : 0.0)) continue;
+    const bool active_i = !Bins || p.active[i];
+    if (!Symmetric && !active_i) continue;
     const double mi = p.m[i];
     DensitySums<D> si = p.load(i);
     const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
     for (std::uint32_t j = j0; j < cj.end; ++j) {
       if (same_cell && j == i) continue;
+      const bool active_j = !Bins || p.active[j];
+      if (!active_i && !active_j) continue;
       Vec<D> dx;
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
@@ -103,14 +110,14 @@ void density_cells(const DensityView<K::dim>& p, Range ci, Range cj, const std::
       for (int d = 0; d < D; ++d) dv[d] = vi[d] - p.v[d][j];
       const double dvdx = dot<D>(dv, dx);
       const auto curl = Curl ? cross<D>(dv, dx) : std::array<double, curl_components<D>>{};
-      if (r2 < Hi2) density_accumulate<D, Curl>(si, p.m[j], density_term<K>(r, r_inv, hi_inv), dvdx, curl);
-      if (Symmetric && r2 < Hj2) {
+      if (active_i && r2 < Hi2) density_accumulate<D, Curl>(si, p.m[j], density_term<K>(r, r_inv, hi_inv), dvdx, curl);
+      if (Symmetric && active_j && r2 < Hj2) {
         DensitySums<D> sj = p.load(j);
         density_accumulate<D, Curl>(sj, mi, density_term<K>(r, r_inv, 1.0 / hj), dvdx, curl);
         p.store(j, sj);
       }
     }
-    p.store(i, si);
+    if (active_i) p.store(i, si);
   }
 }
 
@@ -168,10 +175,17 @@ template <int D> struct ForceView {
   const double *u, *P;  // predicted internal energy and pressure, with conduction only
   std::array<double*, D> a;
   double *Adot, *v_sig;
+  // time bins: active flags and bins; the smallest neighbour bin of active particles and the
+  // wake-up flags of inactive ones (the time-step limiter)
+  const std::uint8_t* active;
+  const std::int8_t* bin;
+  std::int8_t* min_ngb_bin;
+  std::uint8_t* wake;
 
   explicit ForceView(Particles& p)
       : m(p.m.data()), h(p.h.data()), rho(p.rho.data()), pterm(p.pterm.data()), c(p.c.data()), visc(p.visc.data()),
-        u(p.u_pred.data()), P(p.P.data()), Adot(p.Adot.data()), v_sig(p.v_sig.data()) {
+        u(p.u_pred.data()), P(p.P.data()), Adot(p.Adot.data()), v_sig(p.v_sig.data()), active(p.active.data()),
+        bin(p.bin.data()), min_ngb_bin(p.min_ngb_bin.data()), wake(p.wake.data()) {
     for (int d = 0; d < D; ++d) {
       x[d] = p.x[d].data();
       v[d] = p.v_pred[d].data();
@@ -187,9 +201,13 @@ template <int D> struct ForceView {
 struct ForceParams {
   physics::ViscosityParams viscosity;
   double conduction_alpha = 0;
+  int max_bin_difference = -1;  // time-step limiter: wake neighbours more bins above; < 0: off
 };
 
-template <class K, bool Symmetric, bool Conduction = false>
+// Bins: individual time steps (see density_cells), with the limiter's bookkeeping: every active
+// particle learns its smallest neighbour bin, and inactive neighbours whose bin is more than
+// max_bin_difference above an active particle's are flagged to wake up.
+template <class K, bool Symmetric, bool Conduction = false, bool Bins = false>
 void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::array<double, K::dim>& shift, bool same_cell,
                  const ForceParams& fp, const Bounds<K::dim>* far = nullptr) {
   constexpr int D = K::dim;
@@ -205,12 +223,18 @@ void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::arra
       vi[d] = p.v[d][i];
       ai[d] = p.a[d][i];
     }
+    const bool active_i = !Bins || p.active[i];
+    if (!Symmetric && !active_i) continue;
     const ForceSide si = p.template side<Conduction>(i);
     const double mi = p.m[i];
     double adot_i = p.Adot[i], vsig_i = p.v_sig[i];
+    int ngb_bin_i = Bins ? p.min_ngb_bin[i] : 0;
+    const int bin_i = Bins ? p.bin[i] : 0;
     const std::uint32_t j0 = (same_cell && Symmetric) ? i + 1 : cj.begin;
     for (std::uint32_t j = j0; j < cj.end; ++j) {
       if (same_cell && j == i) continue;
+      const bool active_j = !Bins || p.active[j];
+      if (!active_i && !active_j) continue;
       Vec<D> dx;
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
@@ -225,18 +249,34 @@ void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::arra
       const ForceTerm t = force_term<K, Conduction>(r, detail::safe_inverse(r), dot<D>(dv, dx), si,
                                                     p.template side<Conduction>(j), fp.viscosity, fp.conduction_alpha);
       const double mj = p.m[j];
-      for (int d = 0; d < D; ++d) ai[d] -= mj * t.acc * dx[d];
-      adot_i += Conduction ? mj * (t.adot + 2 * t.cond) : mj * t.adot;
-      vsig_i = std::max(vsig_i, t.v_sig);
+      if (active_i) {
+        for (int d = 0; d < D; ++d) ai[d] -= mj * t.acc * dx[d];
+        adot_i += Conduction ? mj * (t.adot + 2 * t.cond) : mj * t.adot;
+        vsig_i = std::max(vsig_i, t.v_sig);
+      }
       if constexpr (Symmetric) {
-        for (int d = 0; d < D; ++d) p.a[d][j] += mi * t.acc * dx[d];
-        p.Adot[j] += Conduction ? mi * (t.adot - 2 * t.cond) : mi * t.adot;
-        p.v_sig[j] = std::max(p.v_sig[j], t.v_sig);
+        if (active_j) {
+          for (int d = 0; d < D; ++d) p.a[d][j] += mi * t.acc * dx[d];
+          p.Adot[j] += Conduction ? mi * (t.adot - 2 * t.cond) : mi * t.adot;
+          p.v_sig[j] = std::max(p.v_sig[j], t.v_sig);
+        }
+      }
+      if constexpr (Bins) {
+        const int bin_j = p.bin[j];
+        if (active_i) ngb_bin_i = std::min(ngb_bin_i, bin_j);
+        if (Symmetric && active_j) p.min_ngb_bin[j] = static_cast<std::int8_t>(std::min<int>(p.min_ngb_bin[j], bin_i));
+        if (fp.max_bin_difference >= 0) {
+          if (active_i && !active_j && bin_j > bin_i + fp.max_bin_difference) p.wake[j] = 1;
+          if (Symmetric && active_j && !active_i && bin_i > bin_j + fp.max_bin_difference) p.wake[i] = 1;
+        }
       }
     }
-    for (int d = 0; d < D; ++d) p.a[d][i] = ai[d];
-    p.Adot[i] = adot_i;
-    p.v_sig[i] = vsig_i;
+    if (active_i) {
+      for (int d = 0; d < D; ++d) p.a[d][i] = ai[d];
+      p.Adot[i] = adot_i;
+      p.v_sig[i] = vsig_i;
+      if constexpr (Bins) p.min_ngb_bin[i] = static_cast<std::int8_t>(ngb_bin_i);
+    }
   }
 }
 
@@ -244,19 +284,22 @@ void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::arra
 // A cell pair as a task body runs it: sub-cell by sub-cell, skipping sub-cell pairs whose boxes
 // are farther apart than the larger of their kernel supports.
 
+// With time bins only sub-cell pairs holding an active particle are run.
 template <int D, class F>
-void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const CellPair<D>& cp, F&& f) {
+void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const CellPair<D>& cp,
+                           bool bins, F&& f) {
   constexpr int S = CellGrid<D>::subcells;
   const bool self = cp.is_self();
   for (int a = 0; a < S; ++a) {
     const Range ra{grid.subcell_begin(cp.ci, a), grid.subcell_end(cp.ci, a)};
     if (ra.begin == ra.end) continue;
     const Bounds<D>& ba = bounds[cp.ci * S + a];
-    if (self) f(ra, ra, true, nullptr);
+    if (self && (!bins || ba.active > 0)) f(ra, ra, true, nullptr);
     for (int b = self ? a + 1 : 0; b < S; ++b) {
       const Range rb{grid.subcell_begin(cp.cj, b), grid.subcell_end(cp.cj, b)};
       if (rb.begin == rb.end) continue;
       const Bounds<D>& bb = bounds[cp.cj * S + b];
+      if (bins && ba.active == 0 && bb.active == 0) continue;
       const double reach = std::max(ba.support, bb.support);
       if (gap2<D>(ba, bb, cp.shift) >= reach * reach) continue;
       f(ra, rb, false, &bb);
@@ -264,23 +307,23 @@ void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>
   }
 }
 
-template <class K, bool Curl>
+template <class K, bool Curl, bool Bins = false>
 void density_pair_task(const CellGrid<K::dim>& grid, const std::vector<Bounds<K::dim>>& bounds, const DensityView<K::dim>& p,
                        const PairTask<K::dim>& task) {
   constexpr int D = K::dim;
   for (const CellPair<D>& cp : task.pairs)
-    for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
-      density_cells<K, true, Curl>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
+    for_each_subcell_pair<D>(grid, bounds, cp, Bins, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+      density_cells<K, true, Curl, Bins>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
     });
 }
 
-template <class K, bool Conduction>
+template <class K, bool Conduction, bool Bins = false>
 void force_pair_task(const CellGrid<K::dim>& grid, const std::vector<Bounds<K::dim>>& bounds, const ForceView<K::dim>& p,
                      const PairTask<K::dim>& task, const ForceParams& fp) {
   constexpr int D = K::dim;
   for (const CellPair<D>& cp : task.pairs)
-    for_each_subcell_pair<D>(grid, bounds, cp, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
-      force_cells<K, true, Conduction>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, fp, far);
+    for_each_subcell_pair<D>(grid, bounds, cp, Bins, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+      force_cells<K, true, Conduction, Bins>(p, ra, rb, same ? std::array<double, D>{} : cp.shift, same, fp, far);
     });
 }
 

@@ -1,12 +1,14 @@
 #include "tasks/particles.hpp"
 
+#include <type_traits>
+
 namespace sphtask::tasks {
 
 void Particles::resize(std::size_t n) {
   for_each_field([n](const FieldInfo& info, std::span<Column* const> cols) {
     for (Column* c : cols) info.optional ? c->clear() : c->assign(n, 0.0);
   });
-  id.assign(n, 0);
+  for_each_integer_field([n](std::string_view, auto& col) { col.assign(n, 0); });
 }
 
 void Particles::allocate_optional(std::string_view name, double value) {
@@ -30,12 +32,15 @@ void Particles::permute(std::span<const std::uint32_t> order) {
   for_each_field([&](const FieldInfo&, std::span<Column* const> cols) {
     for (Column* c : cols) gather(*c, order, scratch);
   });
-  std::vector<std::int64_t> id_scratch;
-  gather(id, order, id_scratch);
+  for_each_integer_field([&](std::string_view, auto& col) {
+    std::remove_reference_t<decltype(col)> scratch_int;
+    gather(col, order, scratch_int);
+  });
 }
 
 std::size_t Particles::bytes() const {
-  std::size_t b = id.capacity() * sizeof(std::int64_t);
+  std::size_t b = 0;
+  for_each_integer_field([&](std::string_view, const auto& col) { b += col.capacity() * sizeof(col[0]); });
   for_each_field([&](const FieldInfo&, std::span<const Column* const> cols) {
     for (const Column* c : cols) b += c->capacity() * sizeof(double);
   });

@@ -38,17 +38,25 @@ struct Particles {
   Column rho, rho_dh, wcount, wcount_dh, div_v;
   Vector3 curl_v;
   // force inputs and outputs
-  Column pterm, c, visc;  // f P / rho^2, sound speed, viscosity coefficient alpha B
+  Column pterm, c, visc, f;  // f P / rho^2, sound speed, viscosity coefficient alpha B, grad-h f
   Vector3 a;
   Column Adot, v_sig;
   // optional: the viscosity switch's alpha; conduction's predicted u and P
   Column alpha, u_pred, P;
+  // time bins: the tick at which the particle's current step began, the step's length
+  // 2^bin ticks, the smallest bin among its neighbours (for the limiter), and this fire's flags
+  std::vector<std::int64_t> ti_begin;
+  std::vector<std::int8_t> bin, min_ngb_bin;
+  std::vector<std::uint8_t> active, wake;
 
   std::size_t size() const { return m.size(); }
 
   // Calls fn(info, columns) for every double field, columns being its component arrays.
   template <class Fn> void for_each_field(Fn&& fn) { visit_fields(*this, fn); }
   template <class Fn> void for_each_field(Fn&& fn) const { visit_fields(*this, fn); }
+  // Calls fn(name, column) for every integer field (id and the time-bin fields).
+  template <class Fn> void for_each_integer_field(Fn&& fn) { visit_integer_fields(*this, fn); }
+  template <class Fn> void for_each_integer_field(Fn&& fn) const { visit_integer_fields(*this, fn); }
 
   // Every field but the optional ones resized to n (new entries zero).
   void resize(std::size_t n);
@@ -62,6 +70,15 @@ struct Particles {
   std::size_t bytes() const;
 
  private:
+  template <class Self, class Fn> static void visit_integer_fields(Self& p, Fn& fn) {
+    fn("id", p.id);
+    fn("ti_begin", p.ti_begin);
+    fn("bin", p.bin);
+    fn("min_ngb_bin", p.min_ngb_bin);
+    fn("active", p.active);
+    fn("wake", p.wake);
+  }
+
   template <class Self, class Fn> static void visit_fields(Self& p, Fn& fn) {
     using Col = std::conditional_t<std::is_const_v<Self>, const Column, Column>;
     auto vec = [&](std::string_view name, FieldGroup g, auto& c) {
@@ -89,6 +106,7 @@ struct Particles {
     col("pterm", force, p.pterm);
     col("c", force, p.c);
     col("visc", force, p.visc);
+    col("f", force, p.f);
     vec("a", force, p.a);
     col("Adot", force, p.Adot);
     col("v_sig", force, p.v_sig);

@@ -76,6 +76,8 @@ void add_options(CLI::App& app, Options& o) {
     }, "explicit output times  [Snapshots:output_times]")->delimiter(',');
   app.add_option("--default-res", o.default_res, "built-in scene: particles across the tube's dense side")
       ->capture_default_str();
+  app.add_flag_callback("--global-dt", [&o] { o.shorthand.push_back("TimeIntegration:global_time_step=1"); },
+                        "one shared time step instead of individual ones  [TimeIntegration:global_time_step]");
   app.add_flag("--dry-run", o.dry_run, "check the IC and parameters, print the graph size and memory, run nothing");
   app.add_flag("-q,--quiet", o.quiet, "no progress lines");
   app.set_version_flag("--version", std::string(sphtask::version()));
@@ -96,8 +98,9 @@ class Progress {
     // Every step at first, then about once a second.
     if (quiet_ || (steps_ > 10 && now - last_ < std::chrono::seconds(1))) return;
     last_ = now;
-    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  wall {:8.2f} ms  {:.3e} particles/s{}\n", s.step, s.time, s.dt,
-               1e3 * s.wall_seconds, static_cast<double>(n_) / s.wall_seconds, s.rebuilt ? "  (re-sorted)" : "");
+    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  bins {:2d}-{:2d}  updated {:9d}  wall {:8.2f} ms  {:.3e} updates/s{}\n",
+               s.step, s.time, s.dt, s.min_bin, s.max_bin, s.updates, 1e3 * s.wall_seconds,
+               static_cast<double>(s.updates) / s.wall_seconds, s.rebuilt ? "  (re-sorted)" : "");
     std::fflush(stdout);
   }
 

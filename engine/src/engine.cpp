@@ -43,7 +43,7 @@ struct EngineState {
   EngineState(const Config& c, io::InitialConditions ic, bool initialise = true)
       : config(c), dimension(ic.dimension), box(ic.box), time(ic.time),
         arena(c.scheduler.threads > 0 ? c.scheduler.threads : tbb::info::default_concurrency()) {
-    const tasks::HydroParams params = detail::hydro_params(config, dimension, box);
+    const tasks::HydroParams params = detail::hydro_params(config, dimension, box, time);
     const bool entropy_given = ic.entropy_given;
     guarded([&] {
       try {
@@ -72,26 +72,16 @@ struct EngineState {
   const tasks::Particles& particles() const { return solver->particles(); }
 
   StepInfo step(double t_limit) {
-    const double room = t_limit - time;
-    if (!(room > 0)) throw error(fmt::format("step requested past the time limit {} (time is {})", t_limit, time));
-    double dt = std::min({dt_next, config.time_integration.dt_max, room});
-    // Close enough to the limit (relative round-off): land on it exactly.
-    const bool to_limit = dt >= room * (1 - 1e-12);
-    if (to_limit) dt = room;
-
+    if (!(t_limit > time)) throw error(fmt::format("step requested past the time limit {} (time is {})", t_limit, time));
     const auto t0 = std::chrono::steady_clock::now();
     tasks::StepReport rep;
-    guarded([&] { rep = solver->step(dt, steps + 1, recording); });
+    guarded([&] { rep = solver->step(t_limit, steps + 1, recording); });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
     ++steps;
-    time = to_limit ? t_limit : time + dt;
+    time = rep.time;
     dt_next = rep.dt_next;
-    if (dt_next < config.time_integration.dt_min)
-      throw physics_error(fmt::format(
-          "step {}: time step collapse: dt = {:.3e} is below TimeIntegration:dt_min = {:.3e}, set by particle ID {}",
-          steps, dt_next, config.time_integration.dt_min, rep.dt_limiter_id));
-    return {steps, time, dt, wall, particles().size(), rep.sorted, rep.ghost_iterations, rep.h_capped};
+    return {steps,         time,        rep.dt,      wall,           rep.updated, rep.synchronised,
+            rep.min_bin,   rep.max_bin, rep.sorted,  rep.ghost_iterations, rep.h_capped};
   }
 
   void write_snapshot(const std::string& path) const {
@@ -164,7 +154,7 @@ int Engine::dimension() const { return impl_->dimension; }
 std::size_t Engine::size() const { return impl_->particles().size(); }
 double Engine::time() const { return impl_->time; }
 std::int64_t Engine::steps() const { return impl_->steps; }
-double Engine::next_dt() const { return std::min(impl_->dt_next, impl_->config.time_integration.dt_max); }
+double Engine::next_dt() const { return impl_->dt_next; }
 const Config& Engine::config() const { return impl_->config; }
 
 StepInfo Engine::step(double t_limit) { return impl_->step(t_limit); }

@@ -71,7 +71,7 @@ tasks::Particles particles_from_ic(io::InitialConditions ic) {
   return p;
 }
 
-tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array<double, 3>& box) {
+tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array<double, 3>& box, double time) {
   auto check = [](bool ok, std::string_view key, double value, std::string_view rule) {
     if (!ok) throw input_error(fmt::format("{} = {} must be {}", key, value, rule));
   };
@@ -111,6 +111,7 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   using PC = std::pair<std::string_view, P>;
 
   tasks::HydroParams p;
+  p.time_begin = time;
   p.dimension = dimension;
   p.box = box;
   p.kernel = choice("SPH:kernel", sph.kernel, KC{"cubic_spline", K::cubic_spline},
@@ -146,6 +147,10 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
     check(ep.softening >= 0, "ExternalPotential:softening", ep.softening, ">= 0");
     check(ep.timestep_mult > 0, "ExternalPotential:timestep_mult", ep.timestep_mult, "> 0");
   }
+  p.global_time_step = ti.global_time_step;
+  p.max_bin_difference = ti.max_bin_difference;
+  p.dt_min = ti.dt_min;
+  p.dt_max = ti.dt_max;
   p.block_particles = c.scheduler.block_particles;
   return p;
 }

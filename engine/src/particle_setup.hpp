@@ -15,7 +15,8 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& arrays);
 tasks::Particles particles_from_ic(io::InitialConditions ic);
 
 // Throws input_error, naming the parameter, for settings outside their range.
-tasks::HydroParams hydro_params(const Config& config, int dimension, const std::array<double, 3>& box);
+tasks::HydroParams hydro_params(const Config& config, int dimension, const std::array<double, 3>& box,
+                                double time);
 
 // Every parameter as "Section:key" and its YAML text (parameters.cpp).
 std::vector<std::pair<std::string, std::string>> parameter_values(const Scene& scene);

@@ -143,6 +143,7 @@ struct ForceInputs {
   double c;      // sound speed
   double P;      // pressure
   double visc;   // viscosity coefficient alpha_i B_i (B_i = 1 without the Balsara switch)
+  double f;      // the grad-h factor itself
 };
 
 // Balsara (1995) switch: 1 in compression, ~0 in pure shear.
@@ -166,7 +167,7 @@ inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, do
     for (double w : s.curl_v) curl2 += w * w;
     visc *= balsara_factor(std::fabs(s.div_v), std::sqrt(curl2), c, h);
   }
-  return {f * P / (rho * rho), c, P, visc};
+  return {f * P / (rho * rho), c, P, visc, f};
 }
 
 // Time-dependent viscosity (Morris & Monaghan 1997, with Rosswog et al. 2000's source):

@@ -13,7 +13,11 @@ double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1
 }  // namespace
 
 TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-12 over 50 steps") {
+  // One shared time step: every pair force acts on both particles over the same step. (With
+  // individual steps a particle and its slower neighbour are kicked over different steps, and
+  // momentum is conserved only to the integration error: test_time_bins.cpp measures it.)
   Config c;
+  c.time_integration.global_time_step = true;
   c.scheduler.threads = 2;
   c.scheduler.block_particles = 64;
   Engine e = Engine::from_arrays(test::periodic_box(12, 0.5, false, 0.3), c);

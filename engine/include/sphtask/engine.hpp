@@ -64,6 +64,11 @@ struct Config {
   struct TimeIntegration {
     double dt_min = 1e-10;                   // a smaller time step stops the run (time-step collapse)
     double dt_max = unlimited;
+    // Individual power-of-two time steps per particle (as SWIFT), or one shared step for all.
+    bool global_time_step = false;
+    // The time-step limiter (Saitoh & Makino 2009): neighbours' bins differ by at most this many
+    // (a factor 2 each); sleeping neighbours of an active particle are woken up. < 0: off.
+    int max_bin_difference = 2;
   } time_integration;
   struct InitialConditions {
     bool periodic = true;                    // false: open boundaries, nothing wraps
@@ -95,9 +100,11 @@ struct ParticleArrays {
 
 struct StepInfo {
   std::int64_t step = 0;
-  double time = 0, dt = 0;
+  double time = 0, dt = 0;      // dt: the step taken (the shortest step of the particles updated)
   double wall_seconds = 0;      // of this step
-  std::uint64_t updates = 0;    // particles updated in this step
+  std::uint64_t updates = 0;    // particles updated in this step (all of them at a synchronisation)
+  bool synchronised = false;    // every particle's step ended here
+  int min_bin = 0, max_bin = 0; // time bins in use (a particle in bin b takes steps of 2^b ticks)
   bool rebuilt = false;         // particles re-sorted into cells before the step
   int h_iterations = 0;         // most density evaluations any particle needed
   std::uint64_t h_capped = 0;   // particles held below their target h by the cell size this step
