@@ -47,8 +47,9 @@ template <class K> class Solver final : public HydroSolver {
       p_.allocate_optional("u_pred");
       p_.allocate_optional("P");
     }
-    force_params_ = {prm_.viscosity_params, prm_.conduction_alpha, bins_ ? prm_.max_bin_difference : -1};
     tick_ = tick_for(first_step_estimate());
+    force_params_ = {prm_.viscosity_params, prm_.conduction_alpha, bins_ ? prm_.max_bin_difference : -1,
+                     2 * physics::kernel_gamma<K> * prm_.cfl, tick_};
   }
 
   StepReport initialise(bool entropy_given) override {

@@ -15,6 +15,7 @@
 #include "tasks/cell_grid.hpp"
 #include "tasks/particles.hpp"
 #include "tasks/physics/hydro.hpp"
+#include "tasks/time_bins.hpp"
 
 namespace sphtask::tasks {
 
@@ -202,6 +203,9 @@ struct ForceParams {
   physics::ViscosityParams viscosity;
   double conduction_alpha = 0;
   int max_bin_difference = -1;  // time-step limiter: wake neighbours more bins above; < 0: off
+  // With the limiter: the Courant step a sleeping neighbour j would take from this pair's signal
+  // velocity, dt_j = courant h_j / v_sig_ij, in bins of `tick` (Saitoh & Makino 2009, sec. 3).
+  double courant = 0, tick = 1;
 };
 
 // Bins: individual time steps (see density_cells), with the limiter's bookkeeping: every active
@@ -266,8 +270,14 @@ void force_cells(const ForceView<K::dim>& p, Range ci, Range cj, const std::arra
         if (active_i) ngb_bin_i = std::min(ngb_bin_i, bin_j);
         if (Symmetric && active_j) p.min_ngb_bin[j] = static_cast<std::int8_t>(std::min<int>(p.min_ngb_bin[j], bin_i));
         if (fp.max_bin_difference >= 0) {
-          if (active_i && !active_j && bin_j > bin_i + fp.max_bin_difference) p.wake[j] = 1;
-          if (Symmetric && active_j && !active_i && bin_i > bin_j + fp.max_bin_difference) p.wake[i] = 1;
+          // Wake a sleeping neighbour whose bin is too far above the active particle's, or above
+          // what the pair's signal velocity allows it (a shock arriving from an active region).
+          auto too_slow = [&](int bin_sleeper, int bin_awake, double h_sleeper) {
+            const int courant_bin = bin_for(fp.courant * h_sleeper / t.v_sig, fp.tick);
+            return bin_sleeper > bin_awake + fp.max_bin_difference || bin_sleeper > courant_bin;
+          };
+          if (active_i && !active_j && too_slow(bin_j, bin_i, p.h[j])) p.wake[j] = 1;
+          if (Symmetric && active_j && !active_i && too_slow(bin_i, bin_j, p.h[i])) p.wake[i] = 1;
         }
       }
     }

@@ -8,7 +8,8 @@ sod     density, pressure, v_x and entropy P / rho^gamma against x (particles as
         reversed image at x = 0 = 1 outside; exact while the two problems' waves have not met,
         t < ~0.19 for gamma 5/3).
 sedov   density, pressure, radial velocity and internal energy against r (dots, binned means)
-        with the exact Sedov-Taylor profile for E (--E, default 1).
+        with the exact Sedov-Taylor profile for E (--E, default 1); dotted lines: the density
+        peak and the front radius of tools/score.py sedov.
 noh     the same panels with the exact Noh solution (unit inflow); the dotted line marks r_valid.
 gresho  v_phi and pressure against r with the stationary profile.
 kh      density map (particles coloured by density); with several snapshots also the mode
@@ -114,9 +115,14 @@ def plot_sedov(s, E=1.0, gamma=5 / 3):
     sd = sedov.Sedov(D, gamma)
     R = sd.shock_radius(s["t"], E, rho0)
     r_max = min(1.5 * R, 0.5 * s["box"][:D].min())
-    return radial_panels(s, r_max, lambda r: sd.sample(r, s["t"], E, rho0, 1e-6),
-                         f"Sedov-Taylor {D}D: t = {s['t']:.4g}, N = {len(s['rho'])}, "
-                         f"R_shock = {R:.4f} (xi0 = {sd.xi0:.4f})", gamma=gamma)
+    title = f"Sedov-Taylor {D}D: t = {s['t']:.4g}, N = {len(s['rho'])}, R_shock = {R:.4f} (xi0 = {sd.xi0:.4f})"
+    try:  # dotted lines: density peak and front radius (score.py refuses snapshots too late for the box)
+        sc = score.score_sedov(s, E=E, gamma=gamma)
+        title += f"; dotted: peak {sc['R_shock_ratio']:.3f} R, front {sc['R_front_ratio']:.3f} R"
+        marks = [sc["R_shock"], sc["R_front"]]
+    except ValueError:
+        marks = []
+    return radial_panels(s, r_max, lambda r: sd.sample(r, s["t"], E, rho0, 1e-6), title, marks=marks, gamma=gamma)
 
 
 def plot_noh(s, gamma=5 / 3):
@@ -204,6 +210,16 @@ def plot_square(s):
     return fig
 
 
+def figure(scene, snaps, gamma=5 / 3, E=1.0):
+    """The figure of a scene for its snapshots (several only for kh)."""
+    s = snaps[0]
+    if scene == "sedov":
+        score.need(s, "m", "u")
+    return {"sod": lambda: plot_sod(s, gamma), "sedov": lambda: plot_sedov(s, E, gamma),
+            "noh": lambda: plot_noh(s, gamma), "gresho": lambda: plot_gresho(s),
+            "kh": lambda: plot_kh(snaps), "square": lambda: plot_square(s)}[scene]()
+
+
 def main():
     ap = score.Parser(prog="plot.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene", choices=score.SCENES)
@@ -216,12 +232,7 @@ def main():
         ap.error(f"{a.scene} takes one snapshot, got {len(a.snapshot)}")
     try:
         snaps = [score.read_snapshot(p) for p in a.snapshot]
-        s = snaps[0]
-        if a.scene in ("sedov",):
-            score.need(s, "m", "u")
-        fig = {"sod": lambda: plot_sod(s, a.gamma), "sedov": lambda: plot_sedov(s, a.E, a.gamma),
-               "noh": lambda: plot_noh(s, a.gamma), "gresho": lambda: plot_gresho(s),
-               "kh": lambda: plot_kh(snaps), "square": lambda: plot_square(s)}[a.scene]()
+        fig = figure(a.scene, snaps, a.gamma, a.E)
         fig.tight_layout()
         fig.savefig(a.output, dpi=120)
     except (ValueError, RuntimeError, OSError) as e:

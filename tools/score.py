@@ -16,11 +16,11 @@ sedov   exact Sedov-Taylor solution (tools/exact/sedov.py) for E (default 1), rh
           by the exact post-shock (peak) value of q: rho0 (gamma+1)/(gamma-1), P(R-), v_r(R-);
         R_shock_ratio = radius of the density peak of the binned radial profile (mean density
           in shells of width --bin, default half the mean spacing) / exact R_shock;
-        R_front_ratio = the front radius / exact R_shock: going outwards from the peak, where the
-          binned density falls to half way between the peak and the ambient density rho0 (linear
-          interpolation between bins). SPH smooths the shock over ~2 h, so the peak sits behind
+        R_front, R_front_ratio = the front radius and its ratio to R_shock: going outwards from
+          the peak, where the binned density falls to half way between the peak and the ambient
+          density rho0 (linear interpolation between bins). SPH smooths the shock over ~2 h, so the peak sits behind
           the shock (inside R_shock); the front radius is the fairer position of the shock;
-        rho_peak, rho_peak_ratio = that peak density and its ratio to (gamma+1)/(gamma-1) rho0;
+        rho_peak, rho_peak_ratio = the peak density and its ratio to (gamma+1)/(gamma-1) rho0;
         E_ratio = sum m (v^2/2 + u) / (E + P0 V / (gamma - 1)).
 noh     exact Noh solution (tools/exact/noh.py), unit inflow, rho0 = 1; valid for r < r_valid =
         min(0.45 L, L/2 - t) (gas from inside the box's inscribed sphere; refuses t >= L/(gamma+1)):

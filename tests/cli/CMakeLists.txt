@@ -18,3 +18,7 @@ sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
 sphtask_cli_test(cli_swift_t0 swift_t0.py ${SPHTASK_SHARED_DATA})
 # Sod at t = 0.1, 1D and 3D, two resolutions each: L1 bounds and convergence.
 sphtask_cli_test(cli_sod_convergence sod_convergence.py)
+# Hard cases through tools/scenes/*.yml: Sedov 3D (energy, front radius), Noh 2D plateau, square, Gresho, KH growth.
+sphtask_cli_test(cli_hard_cases hard_cases.py)
+# Individual time steps on Sedov 3D: energy, front, saved updates; the limiter on against off.
+sphtask_cli_test(cli_time_bins time_bins.py)

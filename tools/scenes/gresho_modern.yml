@@ -7,6 +7,7 @@
 # Modern variant: Morris & Monaghan (1997) viscosity switch, Wendland C2 kernel, eta 2.4 (~65 neighbours
 # in 2D). Chosen from 64^2, t = 1 (2 threads): L1 v_phi / peak: eta 1.6 0.089 / 0.70, eta 2.0 0.061 / 0.81,
 # eta 2.4 0.048 / 0.85; conduction_alpha 1 changes nothing (0.049), so it is off. Default scheme: 0.186 / 0.46.
+# (Global time steps; with individual steps: eta 2.0 0.062, eta 2.4 0.050, default scheme 0.188.)
 
 InitialConditions:
   file_name: gresho.hdf5        # placeholder: give -P InitialConditions:file_name=...

@@ -9,6 +9,7 @@
 # in 2D), artificial conduction alpha 1. Chosen from res 64 / 128 to t = 2, fitted sigma / 5.92 with
 # conduction 1: eta 1.6 0.66 / -, eta 2.0 0.71 / 0.67, eta 2.4 0.74 / 0.78; without conduction
 # 0.63-0.69 and the amplitude saturates at half the height. Default scheme: no growth (amplitude ~0.01).
+# (Global time steps; with individual steps, res 64: eta 2.0 0.71, eta 2.4 0.74, default scheme 0.33.)
 
 InitialConditions:
   file_name: kh.hdf5        # placeholder: give -P InitialConditions:file_name=...

@@ -8,6 +8,7 @@
 # in 2D), artificial conduction alpha 1. Chosen from res 64, t = 1: L1_P_rel with conduction 1 / 0:
 # eta 1.6 0.025 / 0.083, eta 2.0 0.028 / 0.091, eta 2.4 0.033 / 0.108 (res 128: eta 1.6 0.021, 2.0 0.023);
 # the corner gap is smallest at eta 1.6 too. Default scheme: 0.063 (res 64), 0.038 (res 128).
+# (Global time steps; with individual steps, res 64: eta 1.6 0.025, eta 2.0 0.028, default scheme 0.063.)
 
 InitialConditions:
   file_name: square.hdf5        # placeholder: give -P InitialConditions:file_name=...

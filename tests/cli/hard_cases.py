@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""Hard test problems, end to end through the scene files: Sedov 3D, Noh 2D, square, Gresho, KH.
+
+usage: hard_cases.py SPHTASK_BIN
+
+Each case makes its IC with tools/ics/make_*.py, runs `sphtask tools/scenes/SCENE.yml
+-P InitialConditions:file_name=IC [-P overrides] -t 2 -q -o OUT` and scores the snapshots with
+tools/score.py (imported). Every case prints its measured figures; the bounds of the "about 1.25 x
+measured" kind were set from the values measured when the test was written (in the comments; the
+results are bitwise identical for any thread count, so they are stable on one build). "Measured"
+means with the engine's default time stepping, individual time steps (TimeIntegration:
+global_time_step 0, max_bin_difference 2); the figures with global steps are given where they differ.
+
+  sedov   3D, res 32 (32,768 particles), P0 = 1e-6, t = 0.05, sedov_3d.yml with CFL_condition 0.05:
+          no NaN or inf in the final snapshot, density and entropy > 0; total energy (kinetic +
+          thermal, from the snapshots) within 1e-3 of the initial; the shock front radius
+          (score.py sedov R_front_ratio) within 5% of the exact R_shock.
+          Why CFL 0.05: the energy error is the time integration's error (it falls with the step,
+          and is mostly made in the first steps of the blast). With the scene's CFL 0.1 it is 2.3e-3
+          at res 32 (global steps: 1.0e-3 to 1.13e-3; res 24 1.03e-3, res 16 0.90e-3), above the
+          1e-3 asked for; CFL 0.05 gives 7.2e-4 (global steps: 2.8e-4).
+          Measured at CFL 0.05: front 1.0276 R_shock (peak 0.9218), E1/E0 - 1 = 7.16e-4.
+  noh     2D, --box 2, res 32 (4,096 particles), t = 0.6, noh_2d.yml: the post-shock plateau (median
+          over 0.05 < r < 0.9 r_shock) within 10% of 16; the central density (wall heating) printed.
+          Measured: plateau 14.57 = 0.911 of 16 (global steps 14.60), centre 7.73; the margin to the
+          10% bound is small at this resolution (res 24: 0.883, res 64 is SWIFT's 128^2).
+  square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme): L1_P_rel, f_out (dense
+          particles outside the square) and corner_gap (in dense spacings) below ~1.25 x measured.
+  gresho  res 48 (2,304 particles), t = 1, gresho.yml: L1 v_phi below ~1.25 x measured.
+  kh      res 64 (3,083 particles): kh_modern.yml to t = 2 (snapshots every 0.05) runs, and the
+          growth rate fitted over 0.1 <= t <= 0.5 is within a factor 3 of linear theory (5.92);
+          kh.yml (Gadget-2 scheme) to t = 1 runs without error (its fitted rate is printed).
+          Measured: modern sigma_fit 4.378 (0.739 of linear; global steps 4.377), amplitude 0.21 at
+          t = 2; Gadget-2 scheme sigma_fit 1.96 (global steps 2.13), amplitude 0.013 at t = 1.
+"""
+import glob
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOOLS = os.path.normpath(os.path.join(HERE, "..", "..", "tools"))
+SCENES = os.path.join(TOOLS, "scenes")
+sys.path.insert(0, TOOLS)
+import score  # noqa: E402
+
+THREADS = "2"
+# bounds: ~1.25 x the values measured (sphtask 0.1.0) in the comments
+# square: measured 0.0632, 0.1016, 4.919 (global steps 0.06296, 0.09375, 5.084)
+SQUARE_BOUNDS = {"L1_P_rel": 0.079, "f_out": 0.127, "corner_gap": 6.4}
+GRESHO_BOUND = 0.253  # measured 0.2021 (global steps 0.1826)
+KH_SIGMA = score.KH_SIGMA
+
+
+class Case:
+    def __init__(self, tmp, binary):
+        self.tmp, self.binary, self.problems, self.lines = tmp, binary, [], []
+
+    def ic(self, name, generator, *args):
+        path = os.path.join(self.tmp, name + ".hdf5")
+        self.call([sys.executable, os.path.join(TOOLS, "ics", generator), *args, "-o", path])
+        return path
+
+    def call(self, cmd, timeout=100):
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        if r.returncode != 0:
+            raise RuntimeError(f"{os.path.basename(cmd[1] if cmd[0] == sys.executable else cmd[0])} exit "
+                               f"{r.returncode}: {(r.stderr or r.stdout).strip()[-300:]}")
+        return r.stdout
+
+    def run(self, scene, ic, name, *overrides):
+        out = os.path.join(self.tmp, name)
+        cmd = [self.binary, os.path.join(SCENES, scene + ".yml"), "-P", f"InitialConditions:file_name={ic}",
+               "-t", THREADS, "-q", "-o", out]
+        for o in overrides:
+            cmd += ["-P", o]
+        t0 = time.perf_counter()
+        self.call(cmd)
+        wall = time.perf_counter() - t0
+        files = sorted(glob.glob(os.path.join(out, "snapshot_*.hdf5")))
+        if not files:
+            raise RuntimeError(f"{scene}: no snapshots in {out}")
+        return files, wall
+
+    def check(self, ok, what):
+        self.lines.append(f"  {'ok  ' if ok else 'FAIL'} {what}")
+        if not ok:
+            self.problems.append(what)
+
+
+def energy(s):
+    return float(np.sum(s["m"] * (0.5 * np.sum(s["v"] ** 2, axis=1) + s["u"])))
+
+
+def sedov(c):
+    ic = c.ic("sedov", "make_sedov.py", "--dim", "3", "--res", "32", "--P0", "1e-6")
+    files, wall = c.run("sedov_3d", ic, "sedov", "SPH:CFL_condition=0.05")
+    s0, s1 = score.read_snapshot(files[0]), score.read_snapshot(files[-1])
+    score.need(s1, "m", "u", "A", "h")
+    c.lines.append(f"sedov 3D res 32 (N {len(s1['rho'])}), t = {s1['t']:g}, CFL 0.05: {wall:.1f} s")
+    bad = [k for k in ("x", "v", "rho", "P", "u", "A", "h", "m") if not np.all(np.isfinite(s1[k]))]
+    c.check(not bad, f"no NaN/inf in the final snapshot{' (bad: ' + ', '.join(bad) + ')' if bad else ''}")
+    c.check(s1["rho"].min() > 0, f"min density {s1['rho'].min():.4g} > 0")
+    c.check(s1["A"].min() > 0, f"min entropy {s1['A'].min():.4g} > 0")
+    e0, e1 = energy(s0), energy(s1)
+    c.check(abs(e1 / e0 - 1) < 1e-3, f"E1/E0 - 1 = {e1 / e0 - 1:.3e} (|.| < 1e-3; E0 = {e0:.7g})")
+    r = score.score_sedov(s1, P0=1e-6)
+    c.check(abs(r["R_front_ratio"] - 1) < 0.05,
+            f"front radius {r['R_front']:.4f} = {r['R_front_ratio']:.4f} R_shock (within 5%); "
+            f"density peak at {r['R_shock_ratio']:.4f} R_shock, rho_peak {r['rho_peak_ratio']:.3f} of exact")
+
+
+def noh(c):
+    ic = c.ic("noh", "make_noh.py", "--dim", "2", "--res", "32", "--box", "2")
+    files, wall = c.run("noh_2d", ic, "noh")
+    r = score.score_noh(score.read_snapshot(files[-1]))
+    c.lines.append(f"noh 2D box 2 res 32 (N {r['N']}), t = {r['t']:g}: {wall:.1f} s")
+    c.check(abs(r["plateau_ratio"] - 1) < 0.10,
+            f"plateau rho {r['rho_plateau']:.3f} = {r['plateau_ratio']:.4f} of {r['rho_exact']:g} (within 10%)")
+    c.lines.append(f"  info central density {r['rho_centre']:.3f} = {r['centre_ratio']:.3f} of {r['rho_exact']:g} "
+                   f"(wall heating); L1 rho {r['L1_rho']:.4f}")
+
+
+def square(c):
+    ic = c.ic("square", "make_square.py", "--res", "64")
+    files, wall = c.run("square", ic, "square")
+    r = score.score_square(score.read_snapshot(files[-1]))
+    c.lines.append(f"square res 64 (N {r['n']}), t = {r['t']:g}, Gadget-2 scheme: {wall:.1f} s")
+    for k, b in SQUARE_BOUNDS.items():
+        c.check(r[k] < b, f"{k} = {r[k]:.5g} < {b}")
+
+
+def gresho(c):
+    ic = c.ic("gresho", "make_gresho.py", "--res", "48")
+    files, wall = c.run("gresho", ic, "gresho")
+    r = score.score_gresho(score.read_snapshot(files[-1]))
+    c.lines.append(f"gresho res 48 (N {r['N']}), t = {r['t']:g}: {wall:.1f} s")
+    c.check(r["L1_vphi"] < GRESHO_BOUND, f"L1 v_phi = {r['L1_vphi']:.5g} < {GRESHO_BOUND} "
+                                         f"(peak {r['vphi_peak']:.3f} at r = {r['r_peak']:.2f})")
+
+
+def kh(c):
+    ic = c.ic("kh", "make_kh.py", "--res", "64")
+    files, wall = c.run("kh_modern", ic, "kh_modern")
+    r = score.score_kh([score.read_snapshot(f) for f in files])
+    c.lines.append(f"kh res 64 (N {r['n']}) modern scheme to t = {r['t']:g} ({len(files)} snapshots): {wall:.1f} s")
+    c.check(abs(r["t"] - 2.0) < 1e-9, f"reached t = {r['t']:g} (2)")
+    c.check(KH_SIGMA / 3 < r["sigma_fit"] < 3 * KH_SIGMA,
+            f"sigma_fit = {r['sigma_fit']:.4g} within a factor 3 of {KH_SIGMA:.3f} (ratio {r['sigma_ratio']:.3f}); "
+            f"amplitude at t = 2 {r['amplitudes'][-1]:.3g}")
+    files, wall = c.run("kh", ic, "kh_default", "TimeIntegration:time_end=1")
+    s = score.read_snapshot(files[-1])
+    finite = all(np.all(np.isfinite(s[k])) for k in ("x", "v", "rho", "P"))
+    c.check(abs(s["t"] - 1.0) < 1e-9 and finite, f"kh res 64 Gadget-2 scheme to t = {s['t']:g}: ran, finite ({wall:.1f} s)")
+    r = score.score_kh([score.read_snapshot(f) for f in files])
+    c.lines.append(f"  info Gadget-2 scheme sigma_fit {r['sigma_fit']:.4g} (ratio {r['sigma_ratio']:.3f}), "
+                   f"amplitude at t = 1 {r['amplitudes'][-1]:.3g}")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: hard_cases.py SPHTASK_BIN")
+    binary = os.path.abspath(sys.argv[1])
+    tmp = tempfile.mkdtemp(prefix="sphtask_hard_cases_")
+    c = Case(tmp, binary)
+    t0 = time.perf_counter()
+    try:
+        for case in (sedov, noh, square, gresho, kh):
+            try:
+                case(c)
+            except (RuntimeError, ValueError, subprocess.TimeoutExpired) as e:
+                c.check(False, f"{case.__name__}: {str(e).replace(tmp, 'TMP')}")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print("\n".join(c.lines))
+    print(f"total {time.perf_counter() - t0:.1f} s")
+    if c.problems:
+        print("hard_cases.py: FAIL:\n  " + "\n  ".join(c.problems))
+        return 1
+    print("hard_cases.py: OK")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
