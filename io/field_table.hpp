@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,8 @@ struct UnitExponents {
 };
 
 // One dataset of /PartType0: either up to three double components (each a separate
-// contiguous array of n values; written as an n x ncomp dataset, or n when ncomp == 1)
-// or one array of 64-bit integer IDs.
+// contiguous array of n values; written as an n x ncomp dataset, or n when ncomp == 1),
+// or values computed while writing (compute), or one array of 64-bit integer IDs.
 struct FieldView {
   std::string name;         // dataset name, e.g. "Coordinates"
   std::string description;  // "Description" attribute
@@ -26,6 +27,9 @@ struct FieldView {
   std::array<const double*, 3> comp{};             // component arrays (double fields)
   const std::int64_t* ids = nullptr;               // integer field (ParticleIDs) instead of comp
   std::size_t n = 0;
+  // Instead of comp: fills out with rows [first, first + count) (count * ncomp values, row-major),
+  // so derived fields are written a chunk at a time without a copy of n values.
+  std::function<void(std::size_t first, std::size_t count, double* out)> compute = nullptr;
 };
 
 // A named scalar attribute for /HydroScheme, /Parameters and similar groups.

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "io/error.hpp"
 
 namespace sphtask::io::detail {
@@ -71,6 +74,30 @@ h5::Dataset write_dataset(hid_t loc, const std::string& name, const double* data
   const hsize_t dims[2] = {n, ncomp};
   return write_dataset(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, ncomp == 1 ? 1 : 2, dims,
                        data);
+}
+
+h5::Dataset write_dataset_chunked(hid_t loc, const std::string& name, hsize_t n, hsize_t ncomp,
+                                  const std::function<void(std::size_t, std::size_t, double*)>& fill) {
+  const int rank = ncomp == 1 ? 1 : 2;
+  const hsize_t dims[2] = {n, ncomp};
+  const h5::Dataspace file_space(H5Screate_simple(rank, dims, nullptr));
+  h5::Dataset dataset(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, file_space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT));
+  if (!dataset) throw OutputError(fmt::format("cannot create dataset {}", name));
+  constexpr hsize_t chunk = 1 << 16;  // rows per write: 1.5 MB for 3-vectors
+  std::vector<double> buffer(std::min<hsize_t>(n, chunk) * ncomp);
+  for (hsize_t first = 0; first < n; first += chunk) {
+    const hsize_t count[2] = {std::min(chunk, n - first), ncomp};
+    const hsize_t start[2] = {first, 0};
+    fill(first, count[0], buffer.data());
+    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+          fmt::format("dataset {}", name));
+    const h5::Dataspace memory_space(H5Screate_simple(rank, count, nullptr));
+    check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), H5P_DEFAULT,
+                   buffer.data()),
+          fmt::format("dataset {}", name));
+  }
+  return dataset;
 }
 
 h5::Dataset write_dataset(hid_t loc, const std::string& name, const std::int64_t* ids, hsize_t n) {

@@ -3,6 +3,7 @@
 // OutputError naming the object; write_snapshot prefixes the file name.
 #include <cstdint>
 #include <span>
+#include <functional>
 #include <string>
 
 #include "io/hdf5_handle.hpp"
@@ -31,6 +32,10 @@ h5::Dataset write_dataset(hid_t loc, const std::string& name, const double* data
                           hsize_t ncomp);
 // n IDs stored as U64LE, as SWIFT does.
 h5::Dataset write_dataset(hid_t loc, const std::string& name, const std::int64_t* ids, hsize_t n);
+// An n x ncomp double dataset (n when ncomp == 1) written in chunks of rows that fill(first,
+// count, buffer) produces, so the values never exist all at once in memory.
+h5::Dataset write_dataset_chunked(hid_t loc, const std::string& name, hsize_t n, hsize_t ncomp,
+                                  const std::function<void(std::size_t, std::size_t, double*)>& fill);
 
 void create_soft_link(hid_t loc, const std::string& target, const std::string& name);
 

@@ -31,6 +31,7 @@ std::string field_problem(const FieldView& f, std::size_t n) {
   if (f.n != n) return fmt::format("has {} values but the header says n = {}", f.n, n);
   if (f.ids != nullptr) return "";
   if (f.ncomp != 1 && f.ncomp != 3) return fmt::format("has ncomp = {} (must be 1 or 3)", f.ncomp);
+  if (f.compute) return "";
   for (int k = 0; k < f.ncomp; ++k)
     if (f.n > 0 && f.comp[k] == nullptr)
       return fmt::format("has a null pointer for component {}", k);
@@ -106,13 +107,16 @@ void write_field(hid_t group, const FieldView& f) {
   h5::Dataset d;
   if (f.ids != nullptr) {
     d = detail::write_dataset(group, f.name, f.ids, f.n);
+  } else if (f.compute) {
+    d = detail::write_dataset_chunked(group, f.name, f.n, f.ncomp, f.compute);
   } else if (f.ncomp == 1) {
     d = detail::write_dataset(group, f.name, f.comp[0], f.n, 1);
   } else {
-    std::vector<double> rows(f.n * 3);  // HDF5 wants n x 3 row-major; we hold components
-    for (std::size_t i = 0; i < f.n; ++i)
-      for (int k = 0; k < 3; ++k) rows[3 * i + k] = f.comp[k][i];
-    d = detail::write_dataset(group, f.name, rows.data(), f.n, 3);
+    // HDF5 wants n x 3 row-major; we hold components: interleave a chunk at a time.
+    d = detail::write_dataset_chunked(group, f.name, f.n, 3, [&](std::size_t first, std::size_t count, double* out) {
+      for (std::size_t i = 0; i < count; ++i)
+        for (int k = 0; k < 3; ++k) out[3 * i + k] = f.comp[k][first + i];
+    });
   }
   const hid_t loc = d.get();
   write_scalar(loc, "U_M exponent", f.units.mass);

@@ -40,21 +40,23 @@ template <class K> double support_of(const Particles& p, std::uint32_t begin, st
   return physics::kernel_gamma<K> * h_max;
 }
 
-// Squared distance from point x to box b.
-template <int D> double gap2(const std::array<double, D>& x, const Bounds<D>& b) {
+// Squared distance from point x to box b (called per particle and sub-cell pair: kept branch-free).
+template <int D> [[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const Bounds<D>& b) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double out = std::max({b.lo[d] - x[d], x[d] - b.hi[d], 0.0});
+    const double below = b.lo[d] - x[d], above = x[d] - b.hi[d];
+    const double out = std::max(std::max(below, above), 0.0);
     g += out * out;
   }
   return g;
 }
 
 // Squared distance between box a and box b moved by shift.
-template <int D> double gap2(const Bounds<D>& a, const Bounds<D>& b, const std::array<double, D>& shift) {
+template <int D>
+[[gnu::always_inline]] inline double gap2(const Bounds<D>& a, const Bounds<D>& b, const std::array<double, D>& shift) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double out = std::max({b.lo[d] + shift[d] - a.hi[d], a.lo[d] - b.hi[d] - shift[d], 0.0});
+    const double out = std::max(std::max(b.lo[d] + shift[d] - a.hi[d], a.lo[d] - b.hi[d] - shift[d]), 0.0);
     g += out * out;
   }
   return g;

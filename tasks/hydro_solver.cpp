@@ -130,6 +130,21 @@ template <class K> class Solver final : public HydroSolver {
   const Particles& particles() const override { return p_; }
   double kernel_gamma() const override { return physics::kernel_gamma<K>; }
   const std::vector<TaskRecord>& timeline() const override { return graph_->records(); }
+  const std::vector<std::vector<std::size_t>>& graph_successors() const override { return graph_->successors(); }
+
+  std::vector<std::size_t> node_particles() const override {
+    std::vector<std::size_t> out;
+    for (const TaskRecord& r : graph_->records()) {
+      std::size_t n = 0;
+      if (r.kind == TaskKind::density || r.kind == TaskKind::force) {
+        for (int b : grid_->pair_tasks()[r.a].touched) n += grid_->block_end(b) - grid_->block_begin(b);
+      } else if (r.a >= 0) {
+        n = grid_->block_end(r.a) - grid_->block_begin(r.a);
+      }
+      out.push_back(n);
+    }
+    return out;
+  }
 
   GridInfo grid_info() const override {
     GridInfo g;

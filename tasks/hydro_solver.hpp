@@ -97,6 +97,9 @@ class HydroSolver {
   virtual double kernel_gamma() const = 0;  // H / h of the kernel in use
   virtual GridInfo grid_info() const = 0;
   virtual const std::vector<TaskRecord>& timeline() const = 0;
+  virtual const std::vector<std::vector<std::size_t>>& graph_successors() const = 0;
+  // Particles each node works on (its block, or the blocks its pair task touches), by node.
+  virtual std::vector<std::size_t> node_particles() const = 0;
 };
 
 // Particles need x, v, m, h, id, and u (or A when entropy_given) stored in A.

@@ -11,6 +11,16 @@ void Particles::resize(std::size_t n) {
   for_each_integer_field([n](std::string_view, auto& col) { col.assign(n, 0); });
 }
 
+void Particles::allocate_missing(std::size_t n) {
+  for_each_field([n](const FieldInfo& info, std::span<Column* const> cols) {
+    for (Column* c : cols)
+      if (!info.optional && c->size() != n) c->assign(n, 0.0);
+  });
+  for_each_integer_field([n](std::string_view, auto& col) {
+    if (col.size() != n) col.assign(n, 0);
+  });
+}
+
 void Particles::allocate_optional(std::string_view name, double value) {
   for_each_field([&](const FieldInfo& info, std::span<Column* const> cols) {
     if (info.optional && info.name == name) cols[0]->assign(size(), value);

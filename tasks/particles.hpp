@@ -60,6 +60,8 @@ struct Particles {
 
   // Every field but the optional ones resized to n (new entries zero).
   void resize(std::size_t n);
+  // Every non-optional field not already of size n made n zeros (fields moved in are kept).
+  void allocate_missing(std::size_t n);
   // An optional field (alpha, u_pred, P) sized like the others, filled with value.
   void allocate_optional(std::string_view name, double value = 0);
 

@@ -35,7 +35,7 @@ struct TaskGraph::Impl {
   tbb::flow::graph graph;
   std::deque<Node> nodes;  // a deque: node addresses must not move once edges exist
   bool recording = false;
-  std::vector<std::vector<std::size_t>> successors;
+  std::vector<std::vector<std::size_t>> successors;  // of each node, by slot
   // Addresses that carry the graph's edges to ThreadSanitizer (tsan_annotations.hpp): one per
   // node, and one for "the fire is over".
   std::vector<char> sync;
@@ -145,6 +145,8 @@ TaskGraph::TaskGraph(const GraphTopology& topo, GraphBodies bodies) : impl_(std:
 TaskGraph::~TaskGraph() = default;
 
 std::size_t TaskGraph::num_nodes() const { return records_.size(); }
+
+const std::vector<std::vector<std::size_t>>& TaskGraph::successors() const { return impl_->successors; }
 
 void TaskGraph::fire(bool record_timeline) {
   impl_->recording = record_timeline;

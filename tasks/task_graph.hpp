@@ -61,6 +61,8 @@ class TaskGraph {
   std::size_t num_nodes() const;
   // Records of the last fire with record_timeline set (one per node).
   const std::vector<TaskRecord>& records() const { return records_; }
+  // successors()[k]: the nodes node k's edges lead to.
+  const std::vector<std::vector<std::size_t>>& successors() const;
 
  private:
   struct Impl;

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "default_scene.hpp"
+#include "task_output.hpp"
 
 namespace {
 
@@ -25,6 +26,7 @@ struct Options {
   std::vector<std::string> shorthand;  // the dedicated options below, as overrides
   int default_res = 16;
   bool quiet = false, dry_run = false;
+  std::string timeline, timeline_steps, dump_graph;
 };
 
 // CLI11's NonNegativeNumber prints its upper bound (DBL_MAX) in full; this says what is meant.
@@ -78,6 +80,9 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_flag_callback("--global-dt", [&o] { o.shorthand.push_back("TimeIntegration:global_time_step=1"); },
                         "one shared time step instead of individual ones  [TimeIntegration:global_time_step]");
+  app.add_option("--timeline", o.timeline, "write every task node's thread and start/end time to this CSV");
+  app.add_option("--timeline-steps", o.timeline_steps, "steps to record: A:B, A: or A (default: all)");
+  app.add_option("--dump-graph", o.dump_graph, "write the task graph as Graphviz DOT");
   app.add_flag("--dry-run", o.dry_run, "check the IC and parameters, print the graph size and memory, run nothing");
   app.add_flag("-q,--quiet", o.quiet, "no progress lines");
   app.set_version_flag("--version", std::string(sphtask::version()));
@@ -204,10 +209,23 @@ int main(int argc, char** argv) {
                  sphtask::version(), source, engine.size(), engine.dimension(), used_threads, engine.time(),
                  scene.plan.t_end, engine.next_dt());
 
+    if (!o.dump_graph.empty()) {
+      const std::string summary = sphtask::tools::write_graph_dot(engine.graph_structure(), o.dump_graph);
+      if (!o.quiet) fmt::print("graph {}: {}\n", o.dump_graph, summary);
+    }
+    std::optional<sphtask::tools::TimelineWriter> timeline;
+    if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
+    if (timeline && timeline->wants(1)) engine.record_timeline(true);
+
     Progress progress(o.quiet, engine.size());
     const sphtask::Totals start = engine.totals();
     sphtask::RunObserver observer;
-    observer.on_step = [&](const sphtask::StepInfo& s) { progress.step(s); };
+    observer.on_step = [&](const sphtask::StepInfo& s) {
+      progress.step(s);
+      if (!timeline) return;
+      if (timeline->wants(s.step)) timeline->write(engine, s.step);
+      engine.record_timeline(timeline->wants(s.step + 1));
+    };
     observer.on_snapshot = [&](const std::string& path, double t) {
       if (!o.quiet) fmt::print("snapshot {} at t = {:.6g}\n", path, t);
     };

@@ -81,7 +81,7 @@ struct EngineState {
     time = rep.time;
     dt_next = rep.dt_next;
     return {steps,         time,        rep.dt,      wall,           rep.updated, rep.synchronised,
-            rep.min_bin,   rep.max_bin, rep.sorted,  rep.ghost_iterations, rep.h_capped};
+            rep.min_bin,   rep.max_bin, rep.sorted,  rep.ghost_iterations, rep.ghost_recomputed, rep.h_capped};
   }
 
   void write_snapshot(const std::string& path) const {
@@ -272,9 +272,28 @@ void Engine::record_timeline(bool on) { impl_->recording = on; }
 
 std::vector<TaskRecord> Engine::timeline() const {
   std::vector<TaskRecord> out;
-  for (const tasks::TaskRecord& r : impl_->solver->timeline())
-    if (r.thread >= 0) out.push_back({tasks::task_kind_name(r.kind), r.a, r.b, r.thread, r.t0, r.t1});
+  const auto& records = impl_->solver->timeline();
+  const std::vector<std::size_t> particles = impl_->solver->node_particles();
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const tasks::TaskRecord& r = records[k];
+    if (r.thread >= 0)
+      out.push_back({tasks::task_kind_name(r.kind), static_cast<int>(k), r.a, r.b, particles[k], r.thread, r.t0, r.t1});
+  }
   return out;
+}
+
+GraphStructure Engine::graph_structure() const {
+  GraphStructure g;
+  const auto& records = impl_->solver->timeline();
+  const std::vector<std::size_t> particles = impl_->solver->node_particles();
+  for (std::size_t k = 0; k < records.size(); ++k)
+    g.nodes.push_back({tasks::task_kind_name(records[k].kind), static_cast<int>(k), records[k].a, records[k].b,
+                       particles[k]});
+  const auto& succ = impl_->solver->graph_successors();
+  for (std::size_t k = 0; k < succ.size(); ++k)
+    for (std::size_t s : succ[k]) g.edges.emplace_back(static_cast<int>(k), static_cast<int>(s));
+  g.build = impl_->solver->grid_info().graph_builds;
+  return g;
 }
 
 namespace {

@@ -56,8 +56,8 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& a) {
 }
 
 tasks::Particles particles_from_ic(io::InitialConditions ic) {
+  // The IC's arrays move in; only the other fields are allocated (no second copy of the IC).
   tasks::Particles p;
-  p.resize(ic.n);
   for (int d = 0; d < 3; ++d) {
     p.x[d] = std::move(ic.x[d]);
     p.v[d] = std::move(ic.v[d]);
@@ -68,6 +68,7 @@ tasks::Particles particles_from_ic(io::InitialConditions ic) {
   p.A = std::move(ic.u);
   p.A_pred = p.A;
   p.id = std::move(ic.id);
+  p.allocate_missing(ic.n);
   return p;
 }
 

@@ -56,41 +56,53 @@ void write_snapshot(const std::string& path, const SnapshotState& s) {
   const std::size_t n = p.size();
   const double gamma = s.config.eos.gamma;
 
-  // Positions wrapped into the box (drifts do not wrap between re-sorts); u and P from the
-  // full-step entropy.
-  std::array<std::vector<double>, 3> x;
-  for (int d = 0; d < 3; ++d) {
-    x[d] = p.x[d];
-    if (d < s.dimension && s.config.initial_conditions.periodic)
-      for (double& xi : x[d]) {
-        xi -= s.box[d] * std::floor(xi / s.box[d]);
-        if (xi >= s.box[d]) xi = 0;
+  // Positions wrapped into the box (drifts do not wrap between re-sorts), u and P from the
+  // full-step entropy: computed a chunk at a time while writing, so no copy of n values is made.
+  const bool wrap = s.config.initial_conditions.periodic;
+  const std::array<double, 3> box = s.box;
+  const int dim = s.dimension;
+  auto positions = [&p, wrap, box, dim](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t i = 0; i < count; ++i)
+      for (int d = 0; d < 3; ++d) {
+        double x = p.x[d][first + i];
+        if (wrap && d < dim) {
+          x -= box[d] * std::floor(x / box[d]);
+          if (x >= box[d]) x = 0;
+        }
+        out[3 * i + d] = x;
       }
-  }
-  std::vector<double> u(n), P(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    u[i] = physics::internal_energy_from_entropy(p.A[i], p.rho[i], gamma);
-    P[i] = physics::pressure_from_entropy(p.A[i], p.rho[i], gamma);
-  }
+  };
+  auto internal_energy = [&p, gamma](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t i = 0; i < count; ++i)
+      out[i] = physics::internal_energy_from_entropy(p.A[first + i], p.rho[first + i], gamma);
+  };
+  auto pressure = [&p, gamma](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t i = 0; i < count; ++i)
+      out[i] = physics::pressure_from_entropy(p.A[first + i], p.rho[first + i], gamma);
+  };
 
   using U = io::UnitExponents;
   auto vec = [&](std::string name, std::string desc, U units, const std::array<std::vector<double>, 3>& c) {
-    return io::FieldView{std::move(name), std::move(desc), units, 3, {c[0].data(), c[1].data(), c[2].data()}, nullptr, n};
+    return io::FieldView{std::move(name), std::move(desc), units, 3, {c[0].data(), c[1].data(), c[2].data()}, nullptr, n, {}};
   };
   auto col = [&](std::string name, std::string desc, U units, const std::vector<double>& c) {
-    return io::FieldView{std::move(name), std::move(desc), units, 1, {c.data(), nullptr, nullptr}, nullptr, n};
+    return io::FieldView{std::move(name), std::move(desc), units, 1, {c.data(), nullptr, nullptr}, nullptr, n, {}};
+  };
+  auto computed = [&](std::string name, std::string desc, U units, int ncomp, auto fill) {
+    return io::FieldView{std::move(name), std::move(desc), units, ncomp, {}, nullptr, n, fill};
   };
   const std::vector<io::FieldView> fields = {
-      vec("Coordinates", "Co-moving positions of the particles", {0, 1, 0, 0, 0}, x),
+      computed("Coordinates", "Co-moving positions of the particles", {0, 1, 0, 0, 0}, 3, positions),
       vec("Velocities", "Peculiar velocities of the particles at the last full step", {0, 1, -1, 0, 0}, p.v),
       col("Masses", "Masses of the particles", {1, 0, 0, 0, 0}, p.m),
       col("SmoothingLengths", "Smoothing lengths h (kernel support gamma_K h)", {0, 1, 0, 0, 0}, p.h),
       col("Densities", "SPH densities of the particles", {1, -3, 0, 0, 0}, p.rho),
-      col("InternalEnergies", "Internal energies per unit mass from the full-step entropy", {0, 2, -2, 0, 0}, u),
-      col("Pressures", "Pressures from the full-step entropy", {1, -1, -2, 0, 0}, P),
+      computed("InternalEnergies", "Internal energies per unit mass from the full-step entropy", {0, 2, -2, 0, 0},
+               1, internal_energy),
+      computed("Pressures", "Pressures from the full-step entropy", {1, -1, -2, 0, 0}, 1, pressure),
       col("Entropies", "Entropic functions A = P / rho^gamma at the last full step",
           {static_cast<float>(1 - gamma), static_cast<float>(3 * gamma - 1), -2, 0, 0}, p.A),
-      io::FieldView{"ParticleIDs", "Unique IDs of the particles", {}, 1, {}, p.id.data(), n},
+      io::FieldView{"ParticleIDs", "Unique IDs of the particles", {}, 1, {}, p.id.data(), n, {}},
   };
 
   io::SnapshotHeader h;

@@ -1,7 +1,7 @@
 // Work and wall time per step against the fraction of particles updated, for individual or
 // global time steps: what individual time bins save, and whether a step with few active particles
 // costs in proportion to them.
-//   bench_steps IC.hdf5 T_END [threads (2)] [global]
+//   bench_steps IC.hdf5 T_END [threads (2)] [global|individual] [final snapshot path]
 #include <sphtask/engine.hpp>
 
 #include <algorithm>
@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_steps IC.hdf5 T_END [threads] [global]\n");
+    std::fprintf(stderr, "usage: bench_steps IC.hdf5 T_END [threads] [global|individual] [snapshot]\n");
     return 2;
   }
   const double t_end = std::atof(argv[2]);
@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     std::printf("steps %lld, particle updates %.4g = %.3f of N x steps, wall in steps %.3f s, %.3e updates/s\n",
                 static_cast<long long>(steps), updates, updates / (n * static_cast<double>(steps)), wall,
                 updates / wall);
+    if (argc > 5) e.write_snapshot(argv[5]);
     const char* names[] = {"< 1% updated", "1-10% updated", "10-99.9% updated", "all updated"};
     for (auto& [k, w] : by_fraction) {
       std::sort(w.begin(), w.end());

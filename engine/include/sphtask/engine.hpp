@@ -107,6 +107,7 @@ struct StepInfo {
   int min_bin = 0, max_bin = 0; // time bins in use (a particle in bin b takes steps of 2^b ticks)
   bool rebuilt = false;         // particles re-sorted into cells before the step
   int h_iterations = 0;         // most density evaluations any particle needed
+  std::uint64_t h_recomputed = 0;  // densities recomputed by the h iteration (beyond the first)
   std::uint64_t h_capped = 0;   // particles held below their target h by the cell size this step
                                 // (fewer neighbours than asked for; the next step re-grids)
 };
@@ -139,12 +140,22 @@ struct MemoryStats {
   std::size_t peak_rss_bytes = 0;  // whole process
 };
 
-// One executed task node of a recorded step (see Engine::record_timeline).
+// One task node: kind (kick1, drift, density, ghost, force, kick2, timestep, collect, fan), its
+// block or pair task, the particles it works on, and, in a recorded step, when and where it ran.
 struct TaskRecord {
   std::string_view kind;
+  int node = -1;              // index in the graph
   int a = -1, b = -1;         // block, or pair-task index
-  int thread = -1;
+  std::size_t particles = 0;
+  int thread = -1;            // this_task_arena::current_thread_index(); -1 if not recorded
   std::int64_t t0_ns = 0, t1_ns = 0;
+};
+
+// The step's task graph: every node, and the edges (predecessor, successor) by node index.
+struct GraphStructure {
+  std::vector<TaskRecord> nodes;
+  std::vector<std::pair<int, int>> edges;
+  int build = 0;              // which graph this is (GraphStats::builds when it was built)
 };
 
 // What a run does: TimeIntegration:time_end and max_steps, and the Snapshots section.
@@ -214,6 +225,7 @@ class SPHTASK_API Engine {
   // Record per-node start/end/thread of the following steps (off by default: it costs nothing off).
   void record_timeline(bool on);
   std::vector<TaskRecord> timeline() const;  // of the latest recorded step
+  GraphStructure graph_structure() const;
 
   GraphStats graph_stats() const;
   MemoryStats memory() const;
