@@ -6,6 +6,7 @@ add_library(sphtask_io STATIC
   hdf5_write.cpp
   ic_header.cpp
   ic_reader.cpp
+  checkpoint_file.cpp
   parameter_file.cpp
   particle_checks.cpp
   snapshot_writer.cpp)

@@ -28,14 +28,29 @@ std::vector<std::string> scalar_or_list(const YAML::Node& node, const std::strin
 
 }  // namespace
 
+namespace {
+std::vector<ParameterEntry> entries_of(const YAML::Node& root, const std::string& path);
+}
+
 std::vector<ParameterEntry> read_parameter_file(const std::string& path) {
   if (!std::ifstream(path)) throw InputError(fmt::format("{}: cannot open the parameter file", path));
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    return entries_of(YAML::LoadFile(path), path);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}: line {}: {}", path, e.mark.line + 1, e.msg));
   }
+}
+
+std::vector<ParameterEntry> read_parameter_text(const std::string& text, const std::string& source) {
+  try {
+    return entries_of(YAML::Load(text), source);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}: line {}: {}", source, e.mark.line + 1, e.msg));
+  }
+}
+
+namespace {
+std::vector<ParameterEntry> entries_of(const YAML::Node& root, const std::string& path) {
   std::vector<ParameterEntry> out;
   if (root.IsNull()) return out;
   if (!root.IsMap()) throw InputError(fmt::format("{}: expected sections such as 'SPH:' at the top level", path));
@@ -55,6 +70,7 @@ std::vector<ParameterEntry> read_parameter_file(const std::string& path) {
   }
   return out;
 }
+}  // namespace
 
 ParameterEntry parse_override(const std::string& text) {
   const std::size_t eq = text.find('=');

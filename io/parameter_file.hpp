@@ -15,6 +15,8 @@ struct ParameterEntry {
 // Throws InputError ("file: line N: ...") for unreadable files, YAML syntax errors, values that are
 // maps (nesting deeper than sections), and keys given twice.
 std::vector<ParameterEntry> read_parameter_file(const std::string& path);
+// The same from YAML text; `source` names it in messages.
+std::vector<ParameterEntry> read_parameter_text(const std::string& text, const std::string& source);
 
 // "Section:key=value" or "Section:key=[a, b]" from the command line; throws InputError if malformed.
 ParameterEntry parse_override(const std::string& text);

@@ -33,7 +33,7 @@ template <int D> std::vector<std::array<int, D>> half_shell() {
 
 template <int D>
 CellGrid<D>::CellGrid(const GridRegion& region, double min_width, std::size_t n, int particles_per_block)
-    : region_(region) {
+    : region_(region), requested_width_(min_width), particles_per_block_(particles_per_block), n_particles_(n) {
   for (int d = 0; d < D; ++d) {
     n_[d] = static_cast<int>(std::floor(region.size[d] / min_width));
     if (n_[d] < 1 && region.periodic)
@@ -229,6 +229,12 @@ template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>:
     if (!outside || region_.periodic) out.emplace_back(cell_id(c), shift);
   }
   return out;
+}
+
+template <int D> void CellGrid<D>::restore_ranges(std::vector<std::uint32_t> ranges) {
+  if (ranges.size() != sub_start_.size())
+    throw std::invalid_argument("checkpoint: the cell ranges do not fit the cell grid");
+  sub_start_ = std::move(ranges);
 }
 
 template <int D> std::vector<int> CellGrid<D>::block_neighbours(int b) const {

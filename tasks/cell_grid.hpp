@@ -51,6 +51,12 @@ template <int D> class CellGrid {
       : CellGrid(GridRegion{{}, box, true}, min_width, n, particles_per_block) {}
 
   const GridRegion& region() const { return region_; }
+  double requested_width() const { return requested_width_; }
+  int particles_per_block() const { return particles_per_block_; }
+  std::size_t particle_count() const { return n_particles_; }
+  // The particle ranges of the last sort, to save with a checkpoint and restore without sorting.
+  const std::vector<std::uint32_t>& ranges() const { return sub_start_; }
+  void restore_ranges(std::vector<std::uint32_t> ranges);
 
   const std::array<int, D>& cells_per_dim() const { return n_; }
   const std::array<int, D>& blocks_per_dim() const { return nb_; }
@@ -92,6 +98,9 @@ template <int D> class CellGrid {
   void build_pair_tasks();
 
   GridRegion region_;
+  double requested_width_;
+  int particles_per_block_;
+  std::size_t n_particles_;
   std::array<int, D> n_{}, nb_{}, edge_{};
   std::array<double, D> width_{};
   std::vector<std::array<int, D>> coord_;  // cell id -> coordinates

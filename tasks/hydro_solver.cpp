@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 #include "tasks/cell_grid.hpp"
 #include "tasks/ghost.hpp"
@@ -28,10 +30,43 @@ struct alignas(64) BlockSlot {
   std::uint32_t active = 0;     // particles updated in this step
   double h_max = 0, v_max = 0, a_max = 0;
   std::int64_t bad = -1;        // first particle with a non-finite or unphysical value
-  const char* bad_what = "";
+  int bad_what = 0;             // which value: an index into bad_value_names
   std::int64_t slow = -1;       // first particle whose time step fell below dt_min
   double slow_dt = 0;
 };
+static_assert(std::is_trivially_copyable_v<BlockSlot>, "block slots are saved byte for byte");
+
+constexpr const char* bad_value_names[] = {"acceleration", "velocity", "density", "entropy", "entropy rate",
+                                           "smoothing length", "position (outside the box)"};
+
+// The time line and the rest of a solver's scalar state, saved byte for byte.
+struct TimelineState {
+  double t0, tick, time;
+  std::int64_t ti_cur, ti_next;
+  int global_bin;
+  double dt_next;
+  std::uint32_t dt_limiter;
+  int graph_builds;
+  // the cell grid
+  std::array<double, 3> region_lo, region_size;
+  bool periodic;
+  double cell_width;
+  int block_particles;
+  std::uint64_t particles;
+};
+
+template <class T> std::vector<std::byte> bytes_of(const T* data, std::size_t n) {
+  const auto* b = reinterpret_cast<const std::byte*>(data);
+  return {b, b + n * sizeof(T)};
+}
+
+template <class T> void restore_from(std::vector<T>& out, const SolverState& s, const std::string& name) {
+  const auto it = s.find(name);
+  if (it == s.end() || it->second.size() % sizeof(T) != 0)
+    throw std::invalid_argument("checkpoint: missing or malformed " + name);
+  out.resize(it->second.size() / sizeof(T));
+  std::memcpy(out.data(), it->second.data(), it->second.size());
+}
 
 template <class K> class Solver final : public HydroSolver {
   static constexpr int D = K::dim;
@@ -125,6 +160,66 @@ template <class K> class Solver final : public HydroSolver {
     rep.sorted = sorted;
     rep.regridded = regridded;
     return rep;
+  }
+
+  SolverState save() const override {
+    SolverState out;
+    p_.for_each_field([&](const FieldInfo& info, std::span<const Particles::Column* const> cols) {
+      for (std::size_t k = 0; k < cols.size(); ++k)
+        out[fmt::format("particles/{}/{}", info.name, k)] = bytes_of(cols[k]->data(), cols[k]->size());
+    });
+    p_.for_each_integer_field([&](std::string_view name, const auto& col) {
+      out[fmt::format("particles/{}", name)] = bytes_of(col.data(), col.size());
+    });
+    const GridRegion& r = grid_->region();
+    const TimelineState t{t0_,         tick_,    time_,        ti_cur_,      ti_next_,
+                          global_bin_, dt_next_, dt_limiter_,  graph_builds_, r.lo,
+                          r.size,      r.periodic, grid_->requested_width(), grid_->particles_per_block(),
+                          grid_->particle_count()};
+    out["solver/timeline"] = bytes_of(&t, 1);
+    out["solver/cell_ranges"] = bytes_of(grid_->ranges().data(), grid_->ranges().size());
+    out["solver/blocks"] = bytes_of(slots_.data(), slots_.size());
+    out["solver/blocks_starting"] = bytes_of(block_active_prev_.data(), block_active_prev_.size());
+    return out;
+  }
+
+  void restore(const SolverState& s) {
+    const std::size_t n = p_.size();
+    p_.for_each_field([&](const FieldInfo& info, std::span<Particles::Column* const> cols) {
+      for (std::size_t k = 0; k < cols.size(); ++k)
+        restore_from(*cols[k], s, fmt::format("particles/{}/{}", info.name, k));
+    });
+    p_.for_each_integer_field([&](std::string_view name, auto& col) {
+      restore_from(col, s, fmt::format("particles/{}", name));
+    });
+    std::vector<TimelineState> t;
+    restore_from(t, s, "solver/timeline");
+    if (t.size() != 1 || p_.size() != n || t[0].particles != p_.size())
+      throw std::invalid_argument("checkpoint: the saved particles do not match its time line");
+    const TimelineState& tl = t[0];
+    t0_ = tl.t0;
+    tick_ = tl.tick;
+    time_ = tl.time;
+    ti_cur_ = tl.ti_cur;
+    ti_next_ = tl.ti_next;
+    global_bin_ = tl.global_bin;
+    dt_next_ = tl.dt_next;
+    dt_limiter_ = tl.dt_limiter;
+    graph_builds_ = tl.graph_builds - 1;  // build_graph() counts the rebuild below
+    force_params_.tick = tick_;
+    grid_ = std::make_unique<CellGrid<D>>(GridRegion{tl.region_lo, tl.region_size, tl.periodic}, tl.cell_width,
+                                          tl.particles, tl.block_particles);
+    std::vector<std::uint32_t> ranges;
+    restore_from(ranges, s, "solver/cell_ranges");
+    grid_->restore_ranges(std::move(ranges));
+    restore_from(slots_, s, "solver/blocks");
+    restore_from(block_active_prev_, s, "solver/blocks_starting");
+    if (slots_.size() != static_cast<std::size_t>(grid_->num_blocks()) || block_active_prev_.size() != slots_.size())
+      throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
+    bounds_.assign(grid_->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
+    neighbours_.clear();
+    for (int b = 0; b < grid_->num_blocks(); ++b) neighbours_.push_back(grid_->block_neighbours(b));
+    build_graph();
   }
 
   const Particles& particles() const override { return p_; }
@@ -554,14 +649,18 @@ template <class K> class Solver final : public HydroSolver {
       v2 += p_.v[d][i] * p_.v[d][i];
       a2 += p_.a[d][i] * p_.a[d][i];
     }
-    const char* what = !std::isfinite(a2)                        ? "acceleration"
-                       : !std::isfinite(v2)                      ? "velocity"
-                       : !(p_.rho[i] > 0)                        ? "density"
-                       : !(p_.A[i] > 0) || !std::isfinite(p_.A[i]) ? "entropy"
-                       : !std::isfinite(p_.Adot[i])              ? "entropy rate"
-                       : !(p_.h[i] > 0) || !std::isfinite(p_.h[i]) ? "smoothing length"
-                                                                 : nullptr;
-    if (what) {
+    bool outside = false;
+    if (!prm_.periodic)
+      for (int d = 0; d < D; ++d) outside |= !(p_.x[d][i] >= 0 && p_.x[d][i] < prm_.box[d]);
+    const int what = !std::isfinite(a2)                          ? 0
+                     : !std::isfinite(v2)                        ? 1
+                     : !(p_.rho[i] > 0)                          ? 2
+                     : !(p_.A[i] > 0) || !std::isfinite(p_.A[i])   ? 3
+                     : !std::isfinite(p_.Adot[i])                ? 4
+                     : !(p_.h[i] > 0) || !std::isfinite(p_.h[i])   ? 5
+                     : outside                                   ? 6
+                                                                 : -1;
+    if (what >= 0) {
       s.bad = i;
       s.bad_what = what;
     }
@@ -598,7 +697,7 @@ template <class K> class Solver final : public HydroSolver {
       const BlockSlot& s = slots_[b];
       if (!block_active_[b]) continue;
       if (s.ghost.failed >= 0) fail_ghost(s.ghost);
-      if (s.bad >= 0) fail_value(s.bad, s.bad_what);
+      if (s.bad >= 0) fail_value(s.bad, bad_value_names[s.bad_what]);
       if (s.slow >= 0) fail_slow(s.slow, s.slow_dt);
       rep.ghost_iterations = std::max(rep.ghost_iterations, s.ghost.max_iterations);
       rep.ghost_recomputed += s.ghost.recomputed;
@@ -683,11 +782,9 @@ template <class K> class Solver final : public HydroSolver {
 
 }  // namespace
 
-std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params) {
+namespace {
+template <class Make> std::unique_ptr<HydroSolver> dispatch(const HydroParams& params, Make&& make) {
   using physics::CubicSpline, physics::QuinticSpline, physics::WendlandC2;
-  auto make = [&]<class K>() -> std::unique_ptr<HydroSolver> {
-    return std::make_unique<Solver<K>>(std::move(particles), params);
-  };
   const int d = params.dimension;
   if (d < 1 || d > 3) throw std::invalid_argument(fmt::format("dimension {} is not 1, 2 or 3", d));
   switch (params.kernel) {
@@ -704,6 +801,28 @@ std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroP
       return d == 2 ? make.template operator()<WendlandC2<2>>() : make.template operator()<WendlandC2<3>>();
   }
   throw std::invalid_argument("unknown kernel");
+}
+}  // namespace
+
+std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params) {
+  return dispatch(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
+    return std::make_unique<Solver<K>>(std::move(particles), params);
+  });
+}
+
+std::unique_ptr<HydroSolver> restore_hydro_solver(const SolverState& state, const HydroParams& params) {
+  return dispatch(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
+    // A particle store of the saved size (its values are restored below).
+    std::vector<double> m;
+    restore_from(m, state, "particles/m/0");
+    Particles p;
+    p.resize(m.size());
+    p.A.assign(m.size(), 1.0);
+    p.h.assign(m.size(), 1.0);
+    auto solver = std::make_unique<Solver<K>>(std::move(p), params);
+    solver->restore(state);
+    return solver;
+  });
 }
 
 }  // namespace sphtask::tasks

@@ -4,8 +4,10 @@
 // It decides when to re-sort particles into cells and when the grid (and so the graph) must
 // change; the engine decides the time step, outputs and everything about the run.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -80,9 +82,15 @@ struct GridInfo {
   int graph_builds = 0;
 };
 
+// A solver's whole state as named byte strings (a checkpoint's content).
+using SolverState = std::map<std::string, std::vector<std::byte>>;
+
 class HydroSolver {
  public:
   virtual ~HydroSolver() = default;
+  // Everything the next steps depend on: particles in their order, the cell grid and its ranges,
+  // the time line and the blocks' summaries; restore_hydro_solver() continues bit for bit.
+  virtual SolverState save() const = 0;
   // The first pass at dt = 0: rho^0, h^0, then A^0 from u (unless the IC gave entropies),
   // a^0, Adot^0 and dt^0. Call once, before step().
   virtual StepReport initialise(bool entropy_given) = 0;
@@ -104,5 +112,9 @@ class HydroSolver {
 
 // Particles need x, v, m, h, id, and u (or A when entropy_given) stored in A.
 std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params);
+
+// A solver continuing from save(); params must be those it was saved with. Throws
+// std::invalid_argument when the state is incomplete or does not fit the parameters.
+std::unique_ptr<HydroSolver> restore_hydro_solver(const SolverState& state, const HydroParams& params);
 
 }  // namespace sphtask::tasks

@@ -1,12 +1,14 @@
 // sphtask: run Gadget-2 SPH from a parameter file, an initial-conditions file, or the built-in Sod tube.
 // A thin user of the public API; exit codes: 0 ok, 1 internal error, 2 bad input or options,
-// 3 numerical failure at run time, 4 output could not be written.
+// 3 numerical failure at run time, 4 output could not be written, 5 stopped by SIGINT/SIGTERM
+// after writing a checkpoint.
 #include <sphtask/engine.hpp>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -17,7 +19,15 @@
 
 namespace {
 
-enum Exit { ok = 0, internal = 1, bad_input = 2, numerical = 3, output = 4 };
+enum Exit { ok = 0, internal = 1, bad_input = 2, numerical = 3, output = 4, stopped = 5 };
+
+// The first SIGINT or SIGTERM asks the run to stop after the current step (with a checkpoint);
+// the handler then steps aside, so a second signal ends the process at once.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_signal(int sig) {
+  stop_signal = sig;
+  std::signal(sig, SIG_DFL);
+}
 
 struct Options {
   std::string params;                  // parameter file (positional)
@@ -26,7 +36,7 @@ struct Options {
   std::vector<std::string> shorthand;  // the dedicated options below, as overrides
   int default_res = 16;
   bool quiet = false, dry_run = false;
-  std::string timeline, timeline_steps, dump_graph;
+  std::string timeline, timeline_steps, dump_graph, restart;
 };
 
 // CLI11's NonNegativeNumber prints its upper bound (DBL_MAX) in full; this says what is meant.
@@ -63,7 +73,9 @@ void add_options(CLI::App& app, Options& o) {
                               Shorthand{"--h-tolerance", "SPH:h_tolerance", "tolerance of the h iteration (1e-4)"},
                               Shorthand{"--dt-min", "TimeIntegration:dt_min", "stop below this time step (1e-10)"},
                               Shorthand{"--dt-max", "TimeIntegration:dt_max", "largest time step"},
-                              Shorthand{"--block-particles", "Scheduler:block_particles", "particles per task block (256)"}}) {
+                              Shorthand{"--block-particles", "Scheduler:block_particles", "particles per task block (256)"},
+                              Shorthand{"--checkpoint-dt", "Restarts:delta_time", "simulation time between checkpoints", true},
+                              Shorthand{"--checkpoint-hours", "Restarts:delta_hours", "wall-clock hours between checkpoints", true}}) {
     const std::string key = sh.key;
     CLI::Option* opt = app.add_option_function<std::string>(
         sh.flags, [&o, key](const std::string& v) { o.shorthand.push_back(key + "=" + v); },
@@ -80,6 +92,7 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_flag_callback("--global-dt", [&o] { o.shorthand.push_back("TimeIntegration:global_time_step=1"); },
                         "one shared time step instead of individual ones  [TimeIntegration:global_time_step]");
+  app.add_option("--restart", o.restart, "continue from the newest checkpoint in this directory");
   app.add_option("--timeline", o.timeline, "write every task node's thread and start/end time to this CSV");
   app.add_option("--timeline-steps", o.timeline_steps, "steps to record: A:B, A: or A (default: all)");
   app.add_option("--dump-graph", o.dump_graph, "write the task graph as Graphviz DOT");
@@ -156,6 +169,74 @@ int fail(Exit code, const std::string& message) {
   return code;
 }
 
+// The run itself, the same for a new engine and a restarted one.
+int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, const std::string& source,
+        std::chrono::steady_clock::time_point t0) {
+  const int threads = scene.config.scheduler.threads;
+  const int used_threads = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  if (!o.quiet)
+    fmt::print("sphtask {}: {}: {} particles, {}D, {} threads, t = {:.6g} -> {:.6g}, first dt {:.3e}\n",
+               sphtask::version(), source, engine.size(), engine.dimension(), used_threads, engine.time(),
+               scene.plan.t_end, engine.next_dt());
+
+  if (!o.dump_graph.empty()) {
+    const std::string summary = sphtask::tools::write_graph_dot(engine.graph_structure(), o.dump_graph);
+    if (!o.quiet) fmt::print("graph {}: {}\n", o.dump_graph, summary);
+  }
+  std::optional<sphtask::tools::TimelineWriter> timeline;
+  if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
+  if (timeline && timeline->wants(1)) engine.record_timeline(true);
+
+  Progress progress(o.quiet, engine.size());
+  const sphtask::Totals start = engine.totals();
+  sphtask::RunObserver observer;
+  observer.on_step = [&](const sphtask::StepInfo& s) {
+    progress.step(s);
+    if (!timeline) return;
+    if (timeline->wants(s.step)) timeline->write(engine, s.step);
+    engine.record_timeline(timeline->wants(s.step + 1));
+  };
+  observer.on_snapshot = [&](const std::string& path, double t) {
+    if (!o.quiet) fmt::print("snapshot {} at t = {:.6g}\n", path, t);
+  };
+  observer.on_checkpoint = [&](const std::string& path, double t) {
+    if (!o.quiet) fmt::print("checkpoint {} at t = {:.6g}\n", path, t);
+  };
+  observer.stop_requested = [] { return stop_signal != 0; };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const sphtask::RunResult result = engine.run(scene.plan, observer, sphtask::to_yaml(scene));
+  if (result.stopped) {
+    fmt::print(stderr, "sphtask: stopped by signal {} at t = {:.6g} (step {}); continue with --restart {}\n",
+               static_cast<int>(stop_signal), engine.time(), engine.steps(),
+               result.checkpoint.substr(0, result.checkpoint.rfind('/')));
+    return stopped;
+  }
+  if (!o.quiet)
+    progress.summary(engine, start, used_threads,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return ok;
+}
+
+// --restart DIR: the newest checkpoint's engine and run; the command line may change the run's
+// end, outputs and checkpoints, and the thread count (results do not depend on it), not the physics.
+int restart(const Options& o, const std::vector<std::string>& overrides) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string checkpoint = sphtask::Engine::newest_checkpoint(o.restart);
+  if (checkpoint.empty()) return fail(bad_input, fmt::format("{}: no checkpoint to restart from", o.restart));
+  sphtask::Scene probe;  // just for the thread count
+  sphtask::apply_overrides(probe, overrides);
+  const int threads = probe.config.scheduler.threads;
+  std::optional<sphtask::ThreadAllowance> allowance;
+  if (threads > 0) allowance.emplace(threads);
+  sphtask::RunPlan plan;
+  sphtask::Engine engine = sphtask::Engine::from_checkpoint(checkpoint, &plan, threads > 0 ? threads : -1);
+  sphtask::Scene scene{engine.config(), plan, {}};
+  sphtask::apply_overrides(scene, overrides);
+  scene.config = engine.config();
+  return run(o, engine, scene, "restart from " + checkpoint, t0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,6 +258,7 @@ int main(int argc, char** argv) {
     // Defaults, then the parameter file, then the shorthand options, then -P.
     std::vector<std::string> overrides = o.shorthand;
     overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+    if (!o.restart.empty()) return restart(o, overrides);
     sphtask::Scene scene;
     if (!o.params.empty()) scene = sphtask::load_scene(o.params);
     sphtask::apply_overrides(scene, overrides);
@@ -203,37 +285,7 @@ int main(int argc, char** argv) {
 
     sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config)
                                      : sphtask::Engine::from_file(scene.ic_file, scene.config);
-    const int used_threads = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-    if (!o.quiet)
-      fmt::print("sphtask {}: {}: {} particles, {}D, {} threads, t = {:.6g} -> {:.6g}, first dt {:.3e}\n",
-                 sphtask::version(), source, engine.size(), engine.dimension(), used_threads, engine.time(),
-                 scene.plan.t_end, engine.next_dt());
-
-    if (!o.dump_graph.empty()) {
-      const std::string summary = sphtask::tools::write_graph_dot(engine.graph_structure(), o.dump_graph);
-      if (!o.quiet) fmt::print("graph {}: {}\n", o.dump_graph, summary);
-    }
-    std::optional<sphtask::tools::TimelineWriter> timeline;
-    if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
-    if (timeline && timeline->wants(1)) engine.record_timeline(true);
-
-    Progress progress(o.quiet, engine.size());
-    const sphtask::Totals start = engine.totals();
-    sphtask::RunObserver observer;
-    observer.on_step = [&](const sphtask::StepInfo& s) {
-      progress.step(s);
-      if (!timeline) return;
-      if (timeline->wants(s.step)) timeline->write(engine, s.step);
-      engine.record_timeline(timeline->wants(s.step + 1));
-    };
-    observer.on_snapshot = [&](const std::string& path, double t) {
-      if (!o.quiet) fmt::print("snapshot {} at t = {:.6g}\n", path, t);
-    };
-    engine.run(scene.plan, observer, sphtask::to_yaml(scene));
-    if (!o.quiet)
-      progress.summary(engine, start, used_threads,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    return ok;
+    return run(o, engine, scene, source, t0);
   } catch (const sphtask::input_error& e) {
     return fail(bad_input, e.what());
   } catch (const sphtask::physics_error& e) {
@@ -244,3 +296,4 @@ int main(int argc, char** argv) {
     return fail(internal, e.what());
   }
 }
+

@@ -109,6 +109,9 @@ const std::vector<Param>& table() {
       param("Snapshots:output_dir", [](Scene& s) -> auto& { return s.plan.output_dir; }),
       param("Snapshots:delta_time", [](Scene& s) -> auto& { return s.plan.snapshot_dt; }),
       param("Snapshots:output_times", [](Scene& s) -> auto& { return s.plan.snapshot_times; }),
+      param("Restarts:delta_time", [](Scene& s) -> auto& { return s.plan.checkpoint_dt; }),
+      param("Restarts:delta_hours", [](Scene& s) -> auto& { return s.plan.checkpoint_hours; }),
+      param("Restarts:subdir", [](Scene& s) -> auto& { return s.plan.checkpoint_dir; }),
       param("SPH:kernel", [](Scene& s) -> auto& { return s.config.sph.kernel; }),
       param("SPH:resolution_eta", [](Scene& s) -> auto& { return s.config.sph.resolution_eta; }),
       param("SPH:h_tolerance", [](Scene& s) -> auto& { return s.config.sph.h_tolerance; }),
@@ -181,6 +184,19 @@ void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
     }
   }
 }
+
+namespace detail {
+Scene scene_from_yaml(const std::string& text, const std::string& source) {
+  Scene scene;
+  try {
+    for (const io::ParameterEntry& e : io::read_parameter_text(text, source))
+      apply(scene, e, fmt::format("{}: ", source));
+  } catch (const io::InputError& e) {
+    throw input_error(e.what());
+  }
+  return scene;
+}
+}  // namespace detail
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   Scene scene;

@@ -20,5 +20,7 @@ tasks::HydroParams hydro_params(const Config& config, int dimension, const std::
 
 // Every parameter as "Section:key" and its YAML text (parameters.cpp).
 std::vector<std::pair<std::string, std::string>> parameter_values(const Scene& scene);
+// A scene from the YAML of to_yaml() (parameters.cpp); source names it in messages.
+Scene scene_from_yaml(const std::string& text, const std::string& source);
 
 }  // namespace sphtask::detail

@@ -22,3 +22,8 @@ sphtask_cli_test(cli_sod_convergence sod_convergence.py)
 sphtask_cli_test(cli_hard_cases hard_cases.py)
 # Individual time steps on Sedov 3D: energy, front, saved updates; the limiter on against off.
 sphtask_cli_test(cli_time_bins time_bins.py)
+# --timeline / --dump-graph on a tiny Sod tube: one row per DOT node per step, t1 >= t0, threads in range,
+# every edge's order respected; tools/plot_timeline's critical path <= the step's span, PNG written.
+sphtask_cli_test(cli_timeline timeline.py)
+# Restarts with real signals: exit code 5 and a checkpoint on SIGTERM, --restart bitwise equal, a second SIGINT ends at once.
+sphtask_cli_test(cli_restart restart.py)

@@ -167,6 +167,16 @@ struct RunPlan {
   std::string output_dir = "output";
   std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; run() first removes the files
                                         // of that pattern an earlier run left in output_dir
+  // Restarts: a checkpoint every checkpoint_dt of simulation time and/or every checkpoint_hours of
+  // wall-clock time (0: never), in checkpoint_dir (default output_dir/restart), keeping the two newest.
+  double checkpoint_dt = 0;
+  double checkpoint_hours = 0;
+  std::string checkpoint_dir;
+};
+
+struct RunResult {
+  bool stopped = false;                 // stop_requested() ended the run early
+  std::string checkpoint;               // the last checkpoint written, if any
 };
 
 // A parameter file: the engine's settings, the run, and the initial conditions to read.
@@ -190,12 +200,20 @@ SPHTASK_API std::vector<std::string> parameter_names();
 struct RunObserver {
   std::function<void(const StepInfo&)> on_step;
   std::function<void(const std::string& path, double time)> on_snapshot;
+  std::function<void(const std::string& path, double time)> on_checkpoint;
+  // Polled after every step: true finishes the step, writes a checkpoint and returns (e.g. on SIGTERM).
+  std::function<bool()> stop_requested;
 };
 
 class SPHTASK_API Engine {
  public:
   static Engine from_file(const std::string& path, const Config& config = {});
   static Engine from_arrays(const ParticleArrays& particles, const Config& config = {});
+  // Continues a checkpoint bit for bit; *plan, if given, receives the run it belonged to. The
+  // settings are the checkpoint's, except Scheduler:threads (results do not depend on it).
+  static Engine from_checkpoint(const std::string& path, RunPlan* plan = nullptr, int threads = -1);
+  // The newest complete checkpoint in a directory ("" if there is none).
+  static std::string newest_checkpoint(const std::string& dir);
   ~Engine();
   Engine(Engine&&) noexcept;
   Engine& operator=(Engine&&) noexcept;
@@ -211,9 +229,10 @@ class SPHTASK_API Engine {
   // Steps until time == t_end exactly (the last step is shortened) or max_steps steps.
   void run_until(double t_end, const std::function<void(const StepInfo&)>& on_step = {},
                  std::int64_t max_steps = -1);
-  // run_until with snapshots: the initial state, each output time, and the final state.
-  // used_parameters, when given, is written beside them (used_parameters.yml).
-  void run(const RunPlan& plan, const RunObserver& observer = {}, const std::string& used_parameters = {});
+  // run_until with snapshots: the initial state, each output time, and the final state, and
+  // checkpoints as the plan asks. used_parameters, when given, is written beside the snapshots
+  // (used_parameters.yml). On an engine made by from_checkpoint it continues the saved run.
+  RunResult run(const RunPlan& plan, const RunObserver& observer = {}, const std::string& used_parameters = {});
 
   FieldView field(std::string_view name) const;  // x v m h rho A u P v_pred a Adot v_sig ...
   std::span<const std::int64_t> ids() const;
@@ -221,6 +240,9 @@ class SPHTASK_API Engine {
   Totals totals() const;
 
   void write_snapshot(const std::string& path) const;
+  // Everything to continue bit for bit (atomic: a temporary name, then renamed); plan: the run it
+  // belongs to, for restarting it.
+  void write_checkpoint(const std::string& path, const RunPlan& plan = {}) const;
 
   // Record per-node start/end/thread of the following steps (off by default: it costs nothing off).
   void record_timeline(bool on);

@@ -1,0 +1,107 @@
+// Checkpoints: a run stopped after some step and continued from its checkpoint writes snapshots
+// bitwise identical to the uninterrupted run's, with mixed time bins in flight.
+#include <sphtask/engine.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "../physics/scenes.hpp"
+#include "io/ic_reader.hpp"
+
+using namespace sphtask;
+namespace fs = std::filesystem;
+
+namespace {
+
+ParticleArrays hot_spot() {
+  ParticleArrays a = test::periodic_box(10, 0.2, false, 0.2, 1e-2);
+  for (std::size_t p = 0; p < a.mass.size(); ++p) {
+    double r2 = 0;
+    for (int d = 0; d < 3; ++d) r2 += std::pow(a.position[3 * p + d] - 0.5, 2);
+    if (r2 < 0.2 * 0.2) a.internal_energy[p] *= 1e4;
+  }
+  return a;
+}
+
+Config config() {
+  Config c;
+  c.scheduler.threads = 2;
+  c.scheduler.block_particles = 64;
+  return c;
+}
+
+RunPlan plan(const fs::path& dir) {
+  RunPlan p;
+  p.t_end = 0.03;
+  p.snapshot_dt = 0.01;
+  p.output_dir = (dir / "out").string();
+  p.checkpoint_dir = (dir / "restart").string();
+  return p;
+}
+
+void require_same_snapshots(const fs::path& a, const fs::path& b) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("snapshot_", 0) != 0) continue;
+    CAPTURE(name);
+    REQUIRE(fs::exists(b / name));
+    for (const char* ds : {"Coordinates", "Velocities", "SmoothingLengths", "Densities", "Entropies", "Pressures"})
+      REQUIRE(io::read_dataset(entry.path().string(), std::string("/PartType0/") + ds) ==
+              io::read_dataset((b / name).string(), std::string("/PartType0/") + ds));
+    ++compared;
+  }
+  CHECK(compared == 4);  // t = 0, 0.01, 0.02, 0.03
+}
+
+}  // namespace
+
+TEST_CASE("a run continued from a checkpoint gives the uninterrupted run's snapshots bit for bit") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_test";
+  fs::remove_all(dir);
+  // Uninterrupted.
+  Engine whole = Engine::from_arrays(hot_spot(), config());
+  whole.run(plan(dir / "whole"));
+  const std::int64_t total_steps = whole.steps();
+  MESSAGE("uninterrupted: ", total_steps, " steps");
+  REQUIRE(total_steps > 10);
+
+  // Stopped after 7 steps (a checkpoint with steps of several bins in flight), then continued in a
+  // new engine with a different thread count.
+  Engine first = Engine::from_arrays(hot_spot(), config());
+  int calls = 0;
+  RunObserver stop_at_7;
+  stop_at_7.stop_requested = [&] { return ++calls == 7; };
+  const RunResult stopped = first.run(plan(dir / "split"), stop_at_7);
+  REQUIRE(stopped.stopped);
+  REQUIRE(fs::exists(stopped.checkpoint));
+  CHECK(Engine::newest_checkpoint((dir / "split" / "restart").string()) == stopped.checkpoint);
+  CHECK(first.steps() == 7);
+
+  RunPlan saved;
+  Engine second = Engine::from_checkpoint(stopped.checkpoint, &saved, 1);
+  CHECK(saved.t_end == plan(dir).t_end);
+  CHECK(second.time() == first.time());
+  const RunResult rest = second.run(saved);
+  CHECK_FALSE(rest.stopped);
+  CHECK(second.steps() == total_steps);
+  CHECK(second.time() == whole.time());
+  require_same_snapshots(dir / "whole" / "out", dir / "split" / "out");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a damaged or foreign checkpoint is an input error naming the file") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_bad";
+  fs::create_directories(dir);
+  const std::string not_hdf5 = (dir / "checkpoint_0000000001.hdf5").string();
+  { std::ofstream(not_hdf5) << "not a checkpoint"; }
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(not_hdf5), doctest::Contains("checkpoint_0000000001.hdf5"), input_error);
+  Engine e = Engine::from_arrays(hot_spot(), config());
+  const std::string snapshot = (dir / "snap.hdf5").string();
+  e.write_snapshot(snapshot);  // a snapshot is not a checkpoint
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(snapshot), doctest::Contains("snap.hdf5"), input_error);
+  fs::remove_all(dir);
+}
