@@ -172,6 +172,9 @@ int fail(Exit code, const std::string& message) {
 // The run itself, the same for a new engine and a restarted one.
 int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, const std::string& source,
         std::chrono::steady_clock::time_point t0) {
+  if (scene.plan.t_end <= engine.time())
+    return fail(bad_input, fmt::format("{}: --t-end {} (TimeIntegration:time_end) is not after the initial time {}",
+                                       source, scene.plan.t_end, engine.time()));
   const int threads = scene.config.scheduler.threads;
   const int used_threads = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   if (!o.quiet)
@@ -205,7 +208,12 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   observer.stop_requested = [] { return stop_signal != 0; };
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const sphtask::RunResult result = engine.run(scene.plan, observer, sphtask::to_yaml(scene));
+  sphtask::RunResult result;
+  try {
+    result = engine.run(scene.plan, observer, sphtask::to_yaml(scene));
+  } catch (const sphtask::physics_error& e) {
+    return fail(numerical, fmt::format("{}: {}", source, e.what()));
+  }
   if (result.stopped) {
     fmt::print(stderr, "sphtask: stopped by signal {} at t = {:.6g} (step {}); continue with --restart {}\n",
                static_cast<int>(stop_signal), engine.time(), engine.steps(),
@@ -283,9 +291,13 @@ int main(int argc, char** argv) {
       return ok;
     }
 
-    sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config)
-                                     : sphtask::Engine::from_file(scene.ic_file, scene.config);
-    return run(o, engine, scene, source, t0);
+    try {
+      sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config)
+                                       : sphtask::Engine::from_file(scene.ic_file, scene.config);
+      return run(o, engine, scene, source, t0);
+    } catch (const sphtask::physics_error& e) {  // in the first density pass
+      return fail(numerical, fmt::format("{}: {}", source, e.what()));
+    }
   } catch (const sphtask::input_error& e) {
     return fail(bad_input, e.what());
   } catch (const sphtask::physics_error& e) {

@@ -86,6 +86,42 @@ def flat_2d_with_z(f):
     f["Header"].attrs["Dimension"] = np.int32(2)
 
 
+def zero_particles(f):
+    for key in ("NumPart_Total", "NumPart_ThisFile"):
+        a = f["Header"].attrs[key].copy()
+        a[0] = 0
+        f["Header"].attrs[key] = a
+    for name in list(f["PartType0"].keys()):
+        shape = (0,) + f["PartType0"][name].shape[1:]
+        dtype = f["PartType0"][name].dtype
+        del f["PartType0"][name]
+        f["PartType0"].create_dataset(name, shape=shape, dtype=dtype)
+
+
+def drop(name):
+    def modify(f):
+        del f["PartType0/" + name]
+    return modify
+
+
+def replace(name, make):
+    def modify(f):
+        n = f["PartType0/" + name].shape[0]
+        del f["PartType0/" + name]
+        f["PartType0"].create_dataset(name, data=make(n))
+    return modify
+
+
+def one_point(f):
+    d = f["PartType0/Coordinates"]
+    d[...] = np.full(d.shape, 0.5)
+
+
+def entropy_flag_negative(f):
+    f["Header"].attrs["Flag_Entropy_ICs"] = np.int32(1)
+    set_value("InternalEnergy", BAD, -2.0)(f)
+
+
 P = rf"particles? {BAD}\b"  # "particle 17 (ID 18) ..."
 
 
@@ -116,6 +152,21 @@ def cases():
         ("option -t -1", "valid", ["-t", "-1"], [r"-t\b|--threads|threads"]),
         ("no --t-end with -i", "valid", None, [r"--t-end"]),
         ("--t-end 0 at Time 0", "valid", ["--t-end", "0"], [r"t-end|end time"]),
+        ("zero particles", zero_particles, [], [r"NumPart_Total|no .*particles|zero"]),
+        ("missing ParticleIDs", drop("ParticleIDs"), [], [r"ParticleIDs"]),
+        ("Coordinates N x 2", replace("Coordinates", lambda n: np.full((n, 2), 0.5)), [], [r"Coordinates", r"shape"]),
+        ("Masses as strings", replace("Masses", lambda n: np.array([b"heavy"] * n)), [], [r"Masses"]),
+        ("float ParticleIDs", replace("ParticleIDs", lambda n: np.arange(1, n + 1) + 0.5), [], [r"ParticleIDs"]),
+        ("negative entropy (Flag_Entropy_ICs)", entropy_flag_negative, [], [r"InternalEnergy", r"entropy", P]),
+        ("BoxSize negative", set_attr("BoxSize", np.array([-1.0, 1.0, 1.0])), [], [r"BoxSize"]),
+        ("IC Time after --t-end", set_attr("Time", np.float64(1.0)), ["--t-end", "0.5"], [r"--t-end 0.5", r"initial time 1"]),
+        ("option --steps -5", "valid", ["--steps", "-5"], [r"--steps"]),
+        ("unknown parameter key", "params:SPH:\n  resolution_etta: 1.3\n", [], [r"resolution_etta", r"did you mean"]),
+        ("malformed parameter file", "params:SPH: [1, 2\n", [], [r"params\.yml"]),
+        ("bad parameter value", "params:SPH:\n  CFL_condition: fast\n", [], [r"CFL_condition", r"fast"]),
+        ("unknown -P key", "valid", ["-P", "Hydro:gamma=1.4"], [r"Hydro:gamma"]),
+        ("output directory not creatable", "valid", ["-o", "NOTADIR"], [r"cannot create the output directory"], 4),
+        ("all particles at one point", one_point, [], [r"smoothing length", r"particle ID"], 3),
     ]
 
 
@@ -149,14 +200,26 @@ def make_file(tmp, base, name, how):
 
 
 def run_case(binary, tmp, base, case):
-    name, how, extra, patterns = case
+    name, how, extra, patterns = case[:4]
+    expected = case[4] if len(case) > 4 else 2
+    params = []
+    if isinstance(how, str) and how.startswith("params:"):
+        params = [os.path.join(tmp, "params.yml")]
+        with open(params[0], "w") as f:
+            f.write(how[len("params:"):])
+        how = "valid"
     path, exists = make_file(tmp, base, name, how)
     assert exists == os.path.exists(path), name
     out = os.path.join(tmp, "out_" + re.sub(r"\W+", "_", name))
+    if extra and "NOTADIR" in extra:  # an output directory below a regular file cannot be made
+        blocker = os.path.join(tmp, "regular_file")
+        open(blocker, "w").close()
+        out = os.path.join(blocker, "out")
+        extra = [a for a in extra if a not in ("-o", "NOTADIR")]
     if extra is None:  # no --steps, no --t-end
         args = [binary, "-i", path, "-o", out, "-q"]
     else:
-        args = [binary, "-i", path, "--steps", "1", "-o", out, "-q"] + extra
+        args = [binary, *params, "-i", path, "--steps", "1", "-o", out, "-q"] + extra
     problems = []
     try:
         r = subprocess.run(args, capture_output=True, text=True, errors="replace", timeout=TIMEOUT)
@@ -170,8 +233,8 @@ def run_case(binary, tmp, base, case):
     if code != "timeout":
         if code < 0:
             problems.append(f"killed by signal {-code}")
-        elif code != 2:
-            problems.append(f"exit code {code}, expected 2")
+        elif code != expected:
+            problems.append(f"exit code {code}, expected {expected}")
     if len(lines) != 1:
         problems.append(f"{len(lines)} lines on stderr, expected 1")
     message = lines[0] if lines else ""
