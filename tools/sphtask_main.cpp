@@ -206,8 +206,6 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
     if (!o.quiet) fmt::print("checkpoint {} at t = {:.6g}\n", path, t);
   };
   observer.stop_requested = [] { return stop_signal != 0; };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   sphtask::RunResult result;
   try {
     result = engine.run(scene.plan, observer, sphtask::to_yaml(scene));
@@ -261,6 +259,9 @@ int main(int argc, char** argv) {
     return fail(bad_input, e.what());
   }
 
+  // From here on a signal stops the run after its current (or first) step, with a checkpoint.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     // Defaults, then the parameter file, then the shorthand options, then -P.
