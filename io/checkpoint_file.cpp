@@ -67,6 +67,7 @@ std::map<std::string, std::vector<std::byte>> read_checkpoint_file(const std::st
     if (!d || !space || H5Sget_simple_extent_ndims(space.get()) != 1) in.fail(name, "is not a byte array");
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    detail::require_plausible_size(in, name, n, 1, 1);
     std::vector<std::byte>& bytes = out[escaped(name, '|', '/')];
     bytes.resize(n);
     if (n > 0 && H5Dread(d.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)

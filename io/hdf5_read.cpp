@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
 #include <limits>
+
+#include <unistd.h>
 
 #include "io/error.hpp"
 
@@ -44,6 +47,24 @@ void require_group(const InputFile& in, const std::string& name) {
   const h5::Object object(H5Oopen(in.file.get(), name.c_str(), H5P_DEFAULT));
   if (!object) in.fail(name, "cannot be opened (file corrupt?)");
   if (H5Iget_type(object.get()) != H5I_GROUP) in.fail(name, "is not a group");
+}
+
+// Deflate, HDF5's strongest standard filter, stops near 1032:1, hence the factor.
+void require_plausible_size(const InputFile& in, std::string_view object, std::uint64_t count,
+                            std::size_t stored_size, std::size_t memory_size) {
+  hsize_t file_bytes = 0;
+  if (H5Fget_filesize(in.file.get(), &file_bytes) < 0) in.fail(object, "cannot size the file");
+  const double declared = static_cast<double>(count) * static_cast<double>(std::max<std::size_t>(stored_size, 1));
+  if (declared > 1100.0 * static_cast<double>(file_bytes) + 4096.0)
+    in.fail(object, fmt::format("declares {} elements, more than the {}-byte file can hold (file "
+                                "corrupt?)",
+                                count, file_bytes));
+  const double needed = static_cast<double>(count) * static_cast<double>(memory_size);
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page_size > 0 && needed > static_cast<double>(pages) * static_cast<double>(page_size))
+    in.fail(object, fmt::format("needs {:.3g} GiB to read, more than this machine's memory",
+                                needed / (1024.0 * 1024.0 * 1024.0)));
 }
 
 namespace {
@@ -108,6 +129,8 @@ template <class T>
 std::vector<T> read_all(const InputFile& in, const Source& s, hid_t memory_type) {
   const hssize_t count = H5Sget_simple_extent_npoints(s.space.get());
   if (count < 0) in.fail(s.object, "cannot read its shape");
+  require_plausible_size(in, s.object, static_cast<std::uint64_t>(count), H5Tget_size(s.type.get()),
+                         sizeof(T));
   std::vector<T> values(static_cast<std::size_t>(count));
   if (count > 0 && s.read(memory_type, values.data()) < 0)
     in.fail(s.object, "cannot read the data (file truncated or corrupt?)");

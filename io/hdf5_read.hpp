@@ -1,6 +1,7 @@
 #pragma once
 // Reading the objects of an input file; every failure is an InputError
 // "<file>: <object>: <problem>" (see io/error.hpp).
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -32,6 +33,12 @@ InputFile open_input(const std::string& path);
 
 // Throws unless `name` exists and is a group.
 void require_group(const InputFile& in, const std::string& name);
+
+// Fails unless `count` elements of `stored_size` bytes could come from this file and
+// `memory_size`-byte copies of them fit in this machine's memory: a corrupt header can
+// declare any shape, and the reader must refuse it before allocating.
+void require_plausible_size(const InputFile& in, std::string_view object, std::uint64_t count,
+                            std::size_t stored_size, std::size_t memory_size);
 
 // The values of attribute `name` of the object `owner` (scalar or 1-D, any numeric type,
 // converted); nullopt when the attribute is absent.

@@ -56,6 +56,31 @@ TEST_SUITE("read_ic bad input: files") {
     CHECK(read_ic_error(cut).find("cut.hdf5: HDF5 file is truncated or corrupt") !=
           std::string::npos);
   }
+
+  // A header may declare any shape (the fuzzer found one of 8e14 elements in an 8 kB file): the
+  // reader must refuse it before allocating. A chunked dataset never written stays that small.
+  TEST_CASE("a dataset declaring more elements than the file holds") {
+    const TempDir dir;
+    const std::string path = dir.file("huge.hdf5");
+    write_ic(valid_ic(), path);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(H5Ldelete(file, "/PartType0/Masses", H5P_DEFAULT) >= 0);
+    const hsize_t dims[1] = {hsize_t{1} << 40}, chunk[1] = {1024};
+    const hid_t space = H5Screate_simple(1, dims, nullptr);
+    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 1, chunk);
+    const hid_t dataset = H5Dcreate2(file, "/PartType0/Masses", H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                     plist, H5P_DEFAULT);
+    REQUIRE(dataset >= 0);
+    H5Dclose(dataset);
+    H5Pclose(plist);
+    H5Sclose(space);
+    H5Fclose(file);
+    CHECK(std::filesystem::file_size(path) < 100000);
+    const std::string message = read_ic_error(path);
+    CHECK(message.find("huge.hdf5: /PartType0/Masses: declares 1099511627776 elements, more than") !=
+          std::string::npos);
+  }
 }
 
 TEST_SUITE("read_ic bad input: structure") {
