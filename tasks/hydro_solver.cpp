@@ -721,24 +721,53 @@ template <class K> class Solver final : public HydroSolver {
                        p_.x[0][i], p_.x[1][i], p_.x[2][i], p_.h[i], p_.rho[i], p_.A_pred[i]);
   }
 
+  // The particles inside i's kernel support, summarised for a diagnostic: a direct O(N) scan,
+  // since it runs once, when the run stops, and must not trust the grid that may have gone wrong.
+  std::string neighbours(std::int64_t i) const {
+    const double support = physics::kernel_gamma<K> * p_.h[i];
+    std::size_t count = 0;
+    double r_min = INFINITY, rho_lo = INFINITY, rho_hi = -INFINITY, A_lo = INFINITY, A_hi = -INFINITY,
+           dv_max = 0;
+    for (std::size_t j = 0; j < p_.size(); ++j) {
+      if (static_cast<std::int64_t>(j) == i) continue;
+      double r2 = 0, dv2 = 0;
+      for (int d = 0; d < D; ++d) {
+        double dx = p_.x[d][j] - p_.x[d][i];
+        if (prm_.periodic) dx -= prm_.box[d] * std::nearbyint(dx / prm_.box[d]);
+        r2 += dx * dx;
+        dv2 += (p_.v[d][j] - p_.v[d][i]) * (p_.v[d][j] - p_.v[d][i]);
+      }
+      if (!(r2 < support * support)) continue;
+      ++count;
+      r_min = std::min(r_min, std::sqrt(r2));
+      rho_lo = std::min(rho_lo, p_.rho[j]), rho_hi = std::max(rho_hi, p_.rho[j]);
+      A_lo = std::min(A_lo, p_.A_pred[j]), A_hi = std::max(A_hi, p_.A_pred[j]);
+      dv_max = std::max(dv_max, std::sqrt(dv2));
+    }
+    if (count == 0) return fmt::format("no neighbours inside its kernel support {:.6g}", support);
+    return fmt::format("{} neighbours inside its kernel support {:.6g}: nearest at {:.6g}, rho {:.6g} to {:.6g}, "
+                       "A {:.6g} to {:.6g}, largest |v_j - v_i| {:.6g}",
+                       count, support, r_min, rho_lo, rho_hi, A_lo, A_hi, dv_max);
+  }
+
   [[noreturn]] void fail_ghost(const GhostReport& g) const {
     throw PhysicsError(fmt::format(
         "step {}: smoothing length iteration did not converge in {} iterations for {} (last h={:.6g}, "
-        "neighbour number {:.6g}, target {:.6g})",
+        "neighbour number {:.6g}, target {:.6g}); {}",
         step_, prm_.max_ghost_iterations, describe(g.failed), g.failed_h,
-        g.failed_wcount * physics::ipow<D>(g.failed_h), physics::ipow<D>(prm_.eta)));
+        g.failed_wcount * physics::ipow<D>(g.failed_h), physics::ipow<D>(prm_.eta), neighbours(g.failed)));
   }
 
   [[noreturn]] void fail_value(std::int64_t i, const char* what) const {
-    throw PhysicsError(fmt::format("step {}: {} of {} is not finite or not positive (|a|={:.6g}, v_sig={:.6g})",
+    throw PhysicsError(fmt::format("step {}: {} of {} is not finite or not positive (|a|={:.6g}, v_sig={:.6g}); {}",
                                    step_, what, describe(i), std::hypot(p_.a[0][i], p_.a[1][i], p_.a[2][i]),
-                                   p_.v_sig[i]));
+                                   p_.v_sig[i], neighbours(i)));
   }
 
   [[noreturn]] void fail_slow(std::int64_t i, double dt) const {
     throw PhysicsError(fmt::format("step {}: time step collapse: {} needs dt = {:.3e}, below TimeIntegration:dt_min "
-                                   "= {:.3e} (v_sig={:.6g})",
-                                   step_, describe(i), dt, prm_.dt_min, p_.v_sig[i]));
+                                   "= {:.3e} (v_sig={:.6g}); {}",
+                                   step_, describe(i), dt, prm_.dt_min, p_.v_sig[i], neighbours(i)));
   }
 
   [[noreturn]] void fail_capped() const {

@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 #include <random>
 
 #include "scenes.hpp"
@@ -98,4 +100,38 @@ TEST_CASE("all particles at one point stop with a message naming a particle") {
   const std::string r = run(a, 1);
   MESSAGE("one point: ", r);
   CHECK(r.find("particle ID") != std::string::npos);
+}
+
+// The watchdog: the particles nearest a point mass fall in until their time step falls below
+// dt_min; the run must stop naming the step, the particle, the quantity and its neighbours, and
+// keep the last state.
+TEST_CASE("a time-step collapse stops with a diagnostic and the last state on disk") {
+  const ParticleArrays a = lattice(8, 0.0, 1.0);
+  Config c;
+  c.scheduler.threads = 2;
+  c.external_potential.type = "point_mass";
+  c.external_potential.position = {0.5, 0.5, 0.5};
+  c.external_potential.mass = 1;
+  c.external_potential.softening = 1e-3;
+  const double dt0 = Engine::from_arrays(a, c).step().dt;
+  c.time_integration.dt_min = 0.5 * dt0;
+  Engine e = Engine::from_arrays(a, c);
+  RunPlan plan;
+  plan.max_steps = 200;
+  plan.output_dir = (std::filesystem::temp_directory_path() / "sphtask_watchdog").string();
+  std::string message;
+  try {
+    e.run(plan);
+  } catch (const physics_error& err) {
+    message = err.what();
+  }
+  MESSAGE(message);
+  CHECK(message.find("time step collapse") != std::string::npos);
+  CHECK(message.find("step ") == 0);
+  CHECK(message.find("particle ID") != std::string::npos);
+  CHECK(message.find("neighbours inside its kernel support") != std::string::npos);
+  const std::string last = plan.output_dir + "/snapshot_failed.hdf5";
+  CHECK(message.find(last) != std::string::npos);
+  CHECK(std::filesystem::exists(last));
+  std::filesystem::remove_all(plan.output_dir);
 }
