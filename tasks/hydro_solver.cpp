@@ -46,6 +46,7 @@ struct TimelineState {
   int global_bin;
   double dt_next;
   std::uint32_t dt_limiter;
+  double h_cell_limit;  // the largest h the cells allow: the predictions before a sort use it
   int graph_builds;
   // the cell grid
   std::array<double, 3> region_lo, region_size;
@@ -173,7 +174,7 @@ template <class K> class Solver final : public HydroSolver {
     });
     const GridRegion& r = grid_->region();
     const TimelineState t{t0_,         tick_,    time_,        ti_cur_,      ti_next_,
-                          global_bin_, dt_next_, dt_limiter_,  graph_builds_, r.lo,
+                          global_bin_, dt_next_, dt_limiter_,  h_cell_limit_, graph_builds_, r.lo,
                           r.size,      r.periodic, grid_->requested_width(), grid_->particles_per_block(),
                           grid_->particle_count()};
     out["solver/timeline"] = bytes_of(&t, 1);
@@ -205,6 +206,7 @@ template <class K> class Solver final : public HydroSolver {
     global_bin_ = tl.global_bin;
     dt_next_ = tl.dt_next;
     dt_limiter_ = tl.dt_limiter;
+    h_cell_limit_ = tl.h_cell_limit;
     graph_builds_ = tl.graph_builds - 1;  // build_graph() counts the rebuild below
     force_params_.tick = tick_;
     grid_ = std::make_unique<CellGrid<D>>(GridRegion{tl.region_lo, tl.region_size, tl.periodic}, tl.cell_width,

@@ -173,15 +173,20 @@ std::string checkpoint_name(const std::string& dir, std::int64_t step) {
   return fmt::format("{}/checkpoint_{:010d}.hdf5", dir, step);
 }
 
-// Keeps the two newest checkpoints of a directory.
-void prune_checkpoints(const std::string& dir) {
+std::vector<std::filesystem::path> checkpoints_in(const std::string& dir) {
   std::vector<std::filesystem::path> found;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (name.rfind("checkpoint_", 0) == 0 && name.size() > 5 && name.substr(name.size() - 5) == ".hdf5")
       found.push_back(e.path());
   }
-  std::sort(found.begin(), found.end());
+  std::sort(found.begin(), found.end());  // by step: the numbers have a fixed width
+  return found;
+}
+
+// Keeps the two newest checkpoints of a directory.
+void prune_checkpoints(const std::string& dir) {
+  const std::vector<std::filesystem::path> found = checkpoints_in(dir);
   for (std::size_t k = 0; k + 2 < found.size(); ++k) std::filesystem::remove(found[k]);
 }
 
@@ -323,6 +328,10 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
   const bool checkpoints = plan.checkpoint_dt > 0 || plan.checkpoint_hours > 0 || observer.stop_requested;
   const std::string checkpoint_dir = plan.checkpoint_dir.empty() ? plan.output_dir + "/restart" : plan.checkpoint_dir;
   if (checkpoints) check_output_dir(checkpoint_dir);
+  // A new run's checkpoints replace an earlier run's: one that went further would otherwise look
+  // newer than this run's own and be the one --restart continues.
+  if (checkpoints && !resume)
+    for (const auto& old : checkpoints_in(checkpoint_dir)) std::filesystem::remove(old);
 
   auto snapshot = [&] {
     const std::string path = fmt::format("{}/{}_{:04d}.hdf5", plan.output_dir, plan.basename, e.next_snapshot++);

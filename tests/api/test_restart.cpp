@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -103,5 +104,64 @@ TEST_CASE("a damaged or foreign checkpoint is an input error naming the file") {
   const std::string snapshot = (dir / "snap.hdf5").string();
   e.write_snapshot(snapshot);  // a snapshot is not a checkpoint
   CHECK_THROWS_WITH_AS(Engine::from_checkpoint(snapshot), doctest::Contains("snap.hdf5"), input_error);
+  fs::remove_all(dir);
+}
+
+// A checkpoint just before a re-sort, with most blocks asleep (their predictions lag), must
+// continue to the uninterrupted run's bits too. (This once failed: the h limit of the cells, which
+// the predictions before a sort use, was not saved.) A larger box than above, so that blocks far
+// from the hot spot sleep; every checkpoint that precedes a re-sort is tried, and a few others.
+TEST_CASE("checkpoints just before a re-sort continue to the same bits") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_resort";
+  fs::remove_all(dir);
+  ParticleArrays arrays = test::periodic_box(16, 0.2, false, 0.2, 1e-2);
+  for (std::size_t q = 0; q < arrays.mass.size(); ++q) {
+    double r2 = 0;
+    for (int d = 0; d < 3; ++d) r2 += std::pow(arrays.position[3 * q + d] - 0.5, 2);
+    if (r2 < 0.1 * 0.1) arrays.internal_energy[q] *= 1e4;
+  }
+  Config c = config();
+  c.scheduler.block_particles = 16;  // blocks of one cell: most are out of the hot spot's reach
+  RunPlan p = plan(dir);
+  p.t_end = 0.02;
+  p.snapshot_dt = 0;
+  Engine whole = Engine::from_arrays(arrays, c);
+  std::vector<std::int64_t> before_resort;
+  std::uint64_t asleep = 0;
+  RunObserver watch;
+  watch.on_step = [&](const StepInfo& s) {
+    if (s.rebuilt && s.step > 1) before_resort.push_back(s.step - 1);
+    if (!s.synchronised) asleep = std::max<std::uint64_t>(asleep, arrays.mass.size() - s.updates);
+  };
+  whole.run(p, watch);
+  MESSAGE(whole.steps(), " steps, ", before_resort.size(), " of them re-sort the cells; up to ", asleep, " of ",
+          arrays.mass.size(), " particles asleep");
+  REQUIRE_FALSE(before_resort.empty());
+  auto state = [](const Engine& e) {
+    std::vector<std::vector<double>> out;
+    for (const char* name : {"x", "v", "h", "rho", "A", "a", "Adot"}) {
+      const FieldView f = e.field(name);
+      for (int c = 0; c < f.components; ++c) out.emplace_back(f.data[c], f.data[c] + f.size);
+    }
+    return out;
+  };
+  const auto expected = state(whole);
+  std::vector<std::int64_t> checkpoints = before_resort;
+  for (std::int64_t k : {std::int64_t{1}, whole.steps() / 2, whole.steps() - 1}) checkpoints.push_back(k);
+  for (const std::int64_t k : checkpoints) {
+    CAPTURE(k);
+    Engine first = Engine::from_arrays(arrays, c);
+    std::int64_t calls = 0;
+    RunObserver stop;
+    stop.stop_requested = [&] { return ++calls == k; };
+    const RunResult stopped = first.run(p, stop);
+    REQUIRE(stopped.stopped);
+    RunPlan saved;
+    Engine second = Engine::from_checkpoint(stopped.checkpoint, &saved, 1);
+    second.run(saved);
+    CHECK(second.steps() == whole.steps());
+    CHECK(std::ranges::equal(second.ids(), whole.ids()));
+    CHECK(state(second) == expected);
+  }
   fs::remove_all(dir);
 }

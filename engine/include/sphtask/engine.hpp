@@ -168,7 +168,8 @@ struct RunPlan {
   std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; run() first removes the files
                                         // of that pattern an earlier run left in output_dir
   // Restarts: a checkpoint every checkpoint_dt of simulation time and/or every checkpoint_hours of
-  // wall-clock time (0: never), in checkpoint_dir (default output_dir/restart), keeping the two newest.
+  // wall-clock time (0: never), in checkpoint_dir (default output_dir/restart), keeping the two newest;
+  // a new run (not one continued from a checkpoint) first removes the checkpoints left there.
   double checkpoint_dt = 0;
   double checkpoint_hours = 0;
   std::string checkpoint_dir;
