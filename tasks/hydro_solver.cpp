@@ -66,7 +66,7 @@ template <class T> void restore_from(std::vector<T>& out, const SolverState& s, 
   if (it == s.end() || it->second.size() % sizeof(T) != 0)
     throw std::invalid_argument("checkpoint: missing or malformed " + name);
   out.resize(it->second.size() / sizeof(T));
-  std::memcpy(out.data(), it->second.data(), it->second.size());
+  if (!out.empty()) std::memcpy(out.data(), it->second.data(), it->second.size());  // empty: data() may be null
 }
 
 template <class K> class Solver final : public HydroSolver {
