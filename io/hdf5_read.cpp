@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <algorithm>
+#include <iterator>
 #include <limits>
 
 #include <unistd.h>
@@ -118,11 +119,27 @@ std::vector<hsize_t> dims_of(const InputFile& in, const Source& s) {
   return dims;
 }
 
+// Only the standard layouts: HDF5's soft conversion of a hand-made (or corrupt) number layout has
+// memory errors of its own, and no IC writer makes one.
+bool is_standard_number(hid_t type) {
+  static const hid_t standard[] = {
+      H5T_IEEE_F32LE, H5T_IEEE_F32BE, H5T_IEEE_F64LE, H5T_IEEE_F64BE, H5T_STD_I8LE,  H5T_STD_I8BE,
+      H5T_STD_U8LE,   H5T_STD_U8BE,   H5T_STD_I16LE,  H5T_STD_I16BE,  H5T_STD_U16LE, H5T_STD_U16BE,
+      H5T_STD_I32LE,  H5T_STD_I32BE,  H5T_STD_U32LE,  H5T_STD_U32BE,  H5T_STD_I64LE, H5T_STD_I64BE,
+      H5T_STD_U64LE,  H5T_STD_U64BE};
+  return std::any_of(std::begin(standard), std::end(standard),
+                     [type](hid_t t) { return H5Tequal(type, t) > 0; });
+}
+
 void require_class(const InputFile& in, const Source& s, bool allow_float) {
   const H5T_class_t c = H5Tget_class(s.type.get());
-  if (c == H5T_INTEGER || (allow_float && c == H5T_FLOAT)) return;
-  in.fail(s.object, fmt::format("has {} type, expected {}", class_name(c),
-                                allow_float ? "numbers (integer or floating-point)" : "integers"));
+  if (c != H5T_INTEGER && !(allow_float && c == H5T_FLOAT))
+    in.fail(s.object, fmt::format("has {} type, expected {}", class_name(c),
+                                  allow_float ? "numbers (integer or floating-point)" : "integers"));
+  if (!is_standard_number(s.type.get()))
+    in.fail(s.object, fmt::format("has a non-standard {}-byte {} layout, expected IEEE 32/64-bit "
+                                  "floats or 8-64-bit integers",
+                                  H5Tget_size(s.type.get()), class_name(c)));
 }
 
 template <class T>

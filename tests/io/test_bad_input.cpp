@@ -143,6 +143,21 @@ TEST_SUITE("read_ic bad input: structure") {
                        {"/PartType0/ParticleIDs", "has floating-point type, expected integers"});
   }
 
+  // h5py's float16: a legal but hand-made layout, which HDF5 converts by its soft (bitwise) path;
+  // the fuzzer reached memory errors in that path with corrupt layouts, so only standard ones pass.
+  TEST_CASE("wrong type: half-precision internal energy") {
+    const hid_t half = H5Tcopy(H5T_IEEE_F32LE);
+    REQUIRE(H5Tset_fields(half, 15, 10, 5, 0, 10) >= 0);
+    REQUIRE(H5Tset_precision(half, 16) >= 0);
+    REQUIRE(H5Tset_size(half, 2) >= 0);
+    REQUIRE(H5Tset_ebias(half, 15) >= 0);
+    auto ic = valid_ic();
+    ic.gas["InternalEnergy"].type = half;
+    expect_input_error(ic, "half_u",
+                       {"/PartType0/InternalEnergy", "non-standard 2-byte floating-point layout"});
+    H5Tclose(half);
+  }
+
   TEST_CASE("wrong type: string attribute") {
     auto ic = valid_ic();
     ic.header["BoxSize"].text = "one";
