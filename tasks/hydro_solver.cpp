@@ -316,17 +316,22 @@ template <class K> class Solver final : public HydroSolver {
       s.predicted_to = time_;
       summarise_bins(b);
       s.h_max = s.v_max = s.a_max = 0;
-      const Range r = block_range(b);
-      for (std::uint32_t i = r.begin; i < r.end; ++i) {
-        double v2 = 0, a2 = 0;
-        for (int d = 0; d < D; ++d) {
-          v2 += p_.v[d][i] * p_.v[d][i];
-          a2 += p_.a[d][i] * p_.a[d][i];
-        }
-        s.h_max = std::max(s.h_max, p_.h[i]);
-        s.v_max = std::max(s.v_max, std::sqrt(v2));
-        s.a_max = std::max(s.a_max, std::sqrt(a2));
+      raise_motion_bounds(s, block_range(b));
+    }
+  }
+
+  // The block's largest h, |v| and |a| grow to cover particles r: they bound its kernel support
+  // and how far its particles move in a step, which decide at the step's start whether to re-sort.
+  void raise_motion_bounds(BlockSlot& s, Range r) const {
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      double v2 = 0, a2 = 0;
+      for (int d = 0; d < D; ++d) {
+        v2 += p_.v[d][i] * p_.v[d][i];
+        a2 += p_.a[d][i] * p_.a[d][i];
       }
+      s.h_max = std::max(s.h_max, p_.h[i]);
+      s.v_max = std::max(s.v_max, std::sqrt(v2));
+      s.a_max = std::max(s.a_max, std::sqrt(a2));
     }
   }
 
@@ -632,16 +637,7 @@ template <class K> class Solver final : public HydroSolver {
       }
     }
     summarise_bins(b);
-    for (std::uint32_t i = r.begin; i < r.end; ++i) {
-      double v2 = 0, a2 = 0;
-      for (int d = 0; d < D; ++d) {
-        v2 += p_.v[d][i] * p_.v[d][i];
-        a2 += p_.a[d][i] * p_.a[d][i];
-      }
-      s.h_max = std::max(s.h_max, p_.h[i]);
-      s.v_max = std::max(s.v_max, std::sqrt(v2));
-      s.a_max = std::max(s.a_max, std::sqrt(a2));
-    }
+    raise_motion_bounds(s, r);
   }
 
   void check_values(BlockSlot& s, std::uint32_t i) {

@@ -49,14 +49,15 @@ import argparse
 import json
 import os
 import sys
-from fractions import Fraction
 
 import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "exact"))
+sys.path.insert(0, os.path.join(HERE, "ics"))
 import gresho  # noqa: E402
+from ic_common import parse_gamma  # noqa: E402
 import noh  # noqa: E402
 import riemann  # noqa: E402
 import sedov  # noqa: E402
@@ -67,16 +68,6 @@ SCENES = ("sod", "sedov", "noh", "gresho", "kh", "square")
 
 
 # ---------------------------------------------------------------- reading and geometry
-
-def parse_gamma(s):
-    try:
-        g = float(Fraction(s))
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"not a number: {s!r}")
-    if g <= 1:
-        raise argparse.ArgumentTypeError(f"gamma must be > 1, got {s}")
-    return g
-
 
 OPTIONAL = {"m": "Masses", "u": "InternalEnergies", "A": "Entropies", "h": "SmoothingLengths",
             "ids": "ParticleIDs"}

@@ -19,24 +19,12 @@ constant u = P / ((gamma - 1) rho), h = 1.2348 * spacing.
 import argparse
 import os
 import sys
-from fractions import Fraction
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ic_common import ETA, parse_gamma  # noqa: E402
 from swift_ic import write_ic  # noqa: E402
-
-ETA = 1.2348
-
-
-def parse_gamma(s):
-    try:
-        g = float(Fraction(s))
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"not a number: {s!r}")
-    if g <= 1:
-        raise argparse.ArgumentTypeError(f"gamma must be > 1, got {s}")
-    return g
 
 
 def make_box(dim, n, vrms=0.1, perturb=0.0, seed=1, rho=1.0, P=1.0, flow="random",

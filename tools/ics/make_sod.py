@@ -17,14 +17,13 @@ Order: dense half then sparse half, each with x slowest and z fastest; IDs 1..N.
 import argparse
 import os
 import sys
-from fractions import Fraction
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ic_common import ETA, parse_gamma  # noqa: E402
 from swift_ic import write_ic  # noqa: E402
 
-ETA = 1.2348
 RHO_L, P_L, RHO_R, P_R = 1.0, 1.0, 0.125, 0.1
 
 
@@ -70,16 +69,6 @@ def sod_ic(dim, res, gamma):
                 h=np.concatenate([np.full(nL, ETA * dx), np.full(nR, ETA * ratio * dx)]),
                 u=np.concatenate([np.full(nL, uL), np.full(nR, uR)]),
                 ids=np.arange(1, nL + nR + 1, dtype=np.uint64), box=box, dim=dim)
-
-
-def parse_gamma(s):
-    try:
-        g = float(Fraction(s))
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"not a number: {s!r}")
-    if g <= 1:
-        raise argparse.ArgumentTypeError(f"gamma must be > 1, got {s}")
-    return g
 
 
 def main():
