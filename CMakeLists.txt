@@ -31,9 +31,11 @@ find_package(yaml-cpp REQUIRED)
 # Flags shared by every target of the project.
 add_library(sphtask_flags INTERFACE)
 # No fused multiply-add contraction: the same expression rounds the same way everywhere, so a
-# symmetric pair update gives the bits of its two one-sided halves.
+# symmetric pair update gives the bits of its two one-sided halves. GCC 12's SLP vectorizer fuses
+# a product pair such as dv.dx and dv x dx (2D) into vfmsubadd even with -ffp-contract=off, and
+# whether it does depends on inlining, so it is off too (tools/compare_builds shows the bits).
 target_compile_options(sphtask_flags INTERFACE -Wall -Wextra -ffp-contract=off
-  $<$<BOOL:${SPHTASK_WERROR}>:-Werror>)
+  $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize> $<$<BOOL:${SPHTASK_WERROR}>:-Werror>)
 if(SPHTASK_NATIVE)
   target_compile_options(sphtask_flags INTERFACE -march=native)
 endif()

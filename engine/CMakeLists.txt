@@ -6,6 +6,7 @@ configure_file(include/sphtask/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 
 add_library(sphtask_engine SHARED
   src/engine.cpp
+  src/run.cpp
   src/parameters.cpp
   src/particle_setup.cpp
   src/snapshot.cpp

@@ -27,7 +27,7 @@ TimelineWriter::TimelineWriter(const std::string& path, const std::string& steps
   if (first_ < 1 || last_ < first_) throw input_error(fmt::format("--timeline-steps {}: empty range", steps));
   rows_ = open_or_throw(path);
   edges_ = open_or_throw(path.substr(0, path.rfind(".csv")) + ".edges.csv");
-  rows_ << "step,graph,node,kind,a,b,particles,thread,t0_ns,t1_ns\n";
+  rows_ << "step,graph,node,kind,index,particles,thread,t0_ns,t1_ns\n";
   edges_ << "graph,from,to\n";
 }
 
@@ -36,21 +36,27 @@ void TimelineWriter::write(const Engine& engine, std::int64_t step) {
   if (graphs_written_.insert(g.build).second)
     for (const auto& [from, to] : g.edges) edges_ << g.build << ',' << from << ',' << to << '\n';
   for (const TaskRecord& r : engine.timeline())
-    rows_ << step << ',' << g.build << ',' << r.node << ',' << r.kind << ',' << r.a << ',' << r.b << ','
+    rows_ << step << ',' << g.build << ',' << r.node << ',' << r.kind << ',' << r.index << ','
           << r.particles << ',' << r.thread << ',' << r.t0_ns << ',' << r.t1_ns << '\n';
   if (!rows_.flush() || !edges_.flush()) throw output_error(fmt::format("{}: cannot write", path_));
 }
 
 std::string write_graph_dot(const GraphStructure& graph, const std::string& path) {
-  static const std::map<std::string_view, const char*> colour = {
+  // Colours of the standard phases; a phase a scheme declares gets one from the spare list.
+  static const std::map<std::string, const char*, std::less<>> standard = {
       {"kick1", "gold"},   {"drift", "orange"},    {"density", "skyblue"}, {"ghost", "palegreen"},
       {"force", "salmon"}, {"kick2", "goldenrod"}, {"timestep", "plum"},   {"collect", "grey"}, {"fan", "lightgrey"}};
+  static const char* const spare[] = {"lightblue", "khaki", "pink", "aquamarine", "wheat", "thistle"};
+  std::map<std::string, const char*, std::less<>> colour = standard;
+  std::size_t spares = 0;
+  for (const TaskRecord& n : graph.nodes)
+    if (!colour.count(n.kind)) colour[n.kind] = spare[spares++ % std::size(spare)];
   std::ofstream out = open_or_throw(path);
   out << "digraph sphtask {\n  node [shape=box, style=filled, fontsize=10];\n";
-  std::map<std::string_view, std::size_t> nodes, edges;
+  std::map<std::string, std::size_t, std::less<>> nodes, edges;
   for (const TaskRecord& n : graph.nodes) {
     out << "  n" << n.node << " [label=\"" << n.kind;
-    if (n.a >= 0) out << ' ' << n.a;
+    if (n.index >= 0) out << ' ' << n.index;
     out << "\", fillcolor=" << colour.at(n.kind) << "];\n";
     ++nodes[n.kind];
   }

@@ -12,7 +12,7 @@ namespace sphtask::tools {
 
 class TimelineWriter {
  public:
-  // path: FILE.csv (rows: step, graph, node, kind, a, b, particles, thread, t0_ns, t1_ns); the
+  // path: FILE.csv (rows: step, graph, node, kind, index, particles, thread, t0_ns, t1_ns); the
   // edges of every graph met go to FILE.edges.csv (graph, from, to). steps "A:B", "A:" or "A".
   TimelineWriter(const std::string& path, const std::string& steps);
   bool wants(std::int64_t step) const { return step >= first_ && step <= last_; }

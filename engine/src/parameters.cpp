@@ -12,10 +12,51 @@
 
 #include "io/error.hpp"
 #include "io/parameter_file.hpp"
+#include "tasks/solver/hydro_solver.hpp"
 
 namespace sphtask {
 
 namespace {
+
+// The parameter file's names of the enums: the only place where they are spelt.
+template <class E> struct Names;
+template <> struct Names<Kernel> {
+  static constexpr std::pair<std::string_view, Kernel> list[] = {
+      {"cubic_spline", Kernel::cubic_spline}, {"quintic_spline", Kernel::quintic_spline}, {"wendland_c2", Kernel::wendland_c2}};
+};
+template <> struct Names<Viscosity> {
+  static constexpr std::pair<std::string_view, Viscosity> list[] = {
+      {"constant", Viscosity::constant}, {"balsara", Viscosity::balsara}, {"morris_monaghan", Viscosity::morris_monaghan}};
+};
+template <> struct Names<Potential> {
+  static constexpr std::pair<std::string_view, Potential> list[] = {
+      {"none", Potential::none}, {"constant", Potential::constant}, {"point_mass", Potential::point_mass}};
+};
+
+template <class E> E parse_enum(const std::string& text) {
+  std::string names;
+  for (const auto& [name, value] : Names<E>::list) {
+    if (name == text) return value;
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", name);
+  }
+  throw std::invalid_argument(fmt::format("'{}' is not one of: {}", text, names));
+}
+
+template <class E> std::string_view enum_name(E e) {
+  for (const auto& [name, value] : Names<E>::list)
+    if (value == e) return name;
+  return "?";
+}
+
+// SPH:scheme names a registered scheme.
+std::string checked_scheme(const std::string& text) {
+  std::string names;
+  for (std::string_view s : tasks::scheme_names()) {
+    if (s == text) return text;
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", s);
+  }
+  throw std::invalid_argument(fmt::format("'{}' is not one of: {}", text, names));
+}
 
 using Values = std::vector<std::string>;
 
@@ -55,6 +96,12 @@ bool to_bool(const std::string& s) {
 
 std::string number_text(double x) { return x == unlimited ? "inf" : fmt::format("{}", x); }
 
+std::string quoted(const std::string& text) {
+  std::string out = "'";  // YAML single quotes: only ' itself needs doubling
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 // Parameter entries by the type of the field `get(scene)` refers to.
 template <class Get> Param param(std::string_view key, Get get) {
   using T = std::remove_cvref_t<decltype(get(std::declval<Scene&>()))>;
@@ -65,6 +112,7 @@ template <class Get> Param param(std::string_view key, Get get) {
     else if constexpr (std::is_same_v<T, bool>) field = to_bool(one(v));
     else if constexpr (std::is_integral_v<T>) field = to_int<T>(one(v));
     else if constexpr (std::is_same_v<T, std::string>) field = one(v);
+    else if constexpr (std::is_enum_v<T>) field = parse_enum<T>(one(v));
     else if constexpr (std::is_same_v<T, std::vector<double>>) {
       field.clear();
       for (const std::string& x : v)
@@ -80,17 +128,20 @@ template <class Get> Param param(std::string_view key, Get get) {
     if constexpr (std::is_same_v<T, double>) return number_text(field);
     else if constexpr (std::is_same_v<T, bool>) return field ? "1" : "0";
     else if constexpr (std::is_integral_v<T>) return fmt::format("{}", field);
-    else if constexpr (std::is_same_v<T, std::string>) {
-      std::string quoted = "'";  // YAML single quotes: only ' itself needs doubling
-      for (char c : field) quoted += c == '\'' ? std::string("''") : std::string(1, c);
-      return quoted + "'";
-    }
+    else if constexpr (std::is_same_v<T, std::string>) return quoted(field);
+    else if constexpr (std::is_enum_v<T>) return quoted(std::string(enum_name(field)));
     else {
       std::string out = "[";
       for (std::size_t k = 0; k < field.size(); ++k) out += (k ? ", " : "") + number_text(field[k]);
       return out + "]";
     }
   };
+  return p;
+}
+
+Param scheme_param() {
+  Param p = param("SPH:scheme", [](Scene& s) -> auto& { return s.config.sph.scheme; });
+  p.set = [](Scene& s, const Values& v) { s.config.sph.scheme = checked_scheme(one(v)); };
   return p;
 }
 
@@ -112,6 +163,7 @@ const std::vector<Param>& table() {
       param("Restarts:delta_time", [](Scene& s) -> auto& { return s.plan.checkpoint_dt; }),
       param("Restarts:delta_hours", [](Scene& s) -> auto& { return s.plan.checkpoint_hours; }),
       param("Restarts:subdir", [](Scene& s) -> auto& { return s.plan.checkpoint_dir; }),
+      scheme_param(),
       param("SPH:kernel", [](Scene& s) -> auto& { return s.config.sph.kernel; }),
       param("SPH:resolution_eta", [](Scene& s) -> auto& { return s.config.sph.resolution_eta; }),
       param("SPH:h_tolerance", [](Scene& s) -> auto& { return s.config.sph.h_tolerance; }),
@@ -174,6 +226,16 @@ void apply(Scene& scene, const io::ParameterEntry& e, const std::string& where) 
 }
 
 }  // namespace
+
+std::string_view name_of(Kernel k) { return enum_name(k); }
+std::string_view name_of(Viscosity v) { return enum_name(v); }
+std::string_view name_of(Potential p) { return enum_name(p); }
+
+std::vector<std::string> schemes() {
+  std::vector<std::string> out;
+  for (std::string_view s : tasks::scheme_names()) out.emplace_back(s);
+  return out;
+}
 
 void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
   for (const std::string& o : overrides) {

@@ -55,20 +55,18 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& a) {
   return ic;
 }
 
-tasks::Particles particles_from_ic(io::InitialConditions ic) {
-  // The IC's arrays move in; only the other fields are allocated (no second copy of the IC).
-  tasks::Particles p;
+tasks::InitialParticles particles_from_ic(io::InitialConditions ic) {
+  // The IC's arrays move in: no second copy of the IC.
+  tasks::InitialParticles p;
   for (int d = 0; d < 3; ++d) {
     p.x[d] = std::move(ic.x[d]);
     p.v[d] = std::move(ic.v[d]);
-    p.v_pred[d] = p.v[d];
   }
   p.m = std::move(ic.m);
   p.h = std::move(ic.h);
-  p.A = std::move(ic.u);
-  p.A_pred = p.A;
   p.id = std::move(ic.id);
-  p.allocate_missing(ic.n);
+  p.thermal = std::move(ic.u);
+  p.entropy_given = ic.entropy_given;
   return p;
 }
 
@@ -97,27 +95,17 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   check(c.scheduler.threads >= 0, "Scheduler:threads", c.scheduler.threads, ">= 0 (0: all cores)");
   check(c.scheduler.block_particles >= 1, "Scheduler:block_particles", c.scheduler.block_particles, ">= 1");
 
-  auto choice = [](std::string_view key, const std::string& value, auto... options) {
-    for (auto [name, result] : {options...})
-      if (value == name) return result;
-    std::string names;
-    for (auto [name, result] : {options...}) names += fmt::format("{}{}", names.empty() ? "" : ", ", name);
-    throw input_error(fmt::format("{} = '{}' is not one of: {}", key, value, names));
-  };
-  using K = tasks::KernelType;
-  using V = tasks::ViscosityModel;
-  using P = physics::ExternalPotential::Type;
-  using KC = std::pair<std::string_view, K>;
-  using VC = std::pair<std::string_view, V>;
-  using PC = std::pair<std::string_view, P>;
-
   tasks::HydroParams p;
+  p.scheme = sph.scheme;
   p.time_begin = time;
   p.dimension = dimension;
   p.box = box;
-  p.kernel = choice("SPH:kernel", sph.kernel, KC{"cubic_spline", K::cubic_spline},
-                    KC{"quintic_spline", K::quintic_spline}, KC{"wendland_c2", K::wendland_c2});
-  if (p.kernel == K::wendland_c2 && dimension == 1)
+  switch (sph.kernel) {
+    case Kernel::cubic_spline: p.kernel = tasks::KernelType::cubic_spline; break;
+    case Kernel::quintic_spline: p.kernel = tasks::KernelType::quintic_spline; break;
+    case Kernel::wendland_c2: p.kernel = tasks::KernelType::wendland_c2; break;
+  }
+  if (sph.kernel == Kernel::wendland_c2 && dimension == 1)
     throw input_error("SPH:kernel = 'wendland_c2' is defined for 2D and 3D only (the IC is 1D)");
   p.gamma = c.eos.gamma;
   p.eta = sph.resolution_eta;
@@ -126,8 +114,11 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   p.h_max = sph.h_max;
   p.cfl = sph.CFL_condition;
   p.max_volume_change = sph.max_volume_change;
-  p.viscosity = choice("SPH:viscosity", sph.viscosity, VC{"constant", V::constant}, VC{"balsara", V::balsara},
-                       VC{"morris_monaghan", V::morris_monaghan});
+  switch (sph.viscosity) {
+    case Viscosity::constant: p.viscosity = tasks::ViscosityModel::constant; break;
+    case Viscosity::balsara: p.viscosity = tasks::ViscosityModel::balsara; break;
+    case Viscosity::morris_monaghan: p.viscosity = tasks::ViscosityModel::morris_monaghan; break;
+  }
   p.alpha = sph.viscosity_alpha;
   p.alpha_switch = {sph.viscosity_alpha_min, sph.viscosity_alpha_max, sph.viscosity_decay_length};
   p.viscosity_params = {sph.viscosity_beta};
@@ -135,8 +126,8 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   p.periodic = c.initial_conditions.periodic;
 
   const Config::ExternalPotential& ep = c.external_potential;
-  p.potential.type = choice("ExternalPotential:type", ep.type, PC{"none", P::none}, PC{"constant", P::constant},
-                            PC{"point_mass", P::point_mass});
+  using P = physics::ExternalPotential::Type;
+  p.potential.type = ep.type == Potential::constant ? P::constant : ep.type == Potential::point_mass ? P::point_mass : P::none;
   p.potential.acceleration = ep.acceleration;
   p.potential.position = ep.position;
   p.potential.mass = ep.mass;

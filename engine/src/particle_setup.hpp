@@ -3,16 +3,15 @@
 #include <sphtask/engine.hpp>
 
 #include "io/ic_reader.hpp"
-#include "tasks/hydro_solver.hpp"
-#include "tasks/particles.hpp"
+#include "tasks/solver/hydro_solver.hpp"
 
 namespace sphtask::detail {
 
 // Validated arrays as an io::InitialConditions (the same checks as a file gets); throws input_error.
 io::InitialConditions ic_from_arrays(const ParticleArrays& arrays);
 
-// The particle store of a validated IC; u (or A when the IC holds entropies) goes into A.
-tasks::Particles particles_from_ic(io::InitialConditions ic);
+// The initial particles of a validated IC (its arrays move in).
+tasks::InitialParticles particles_from_ic(io::InitialConditions ic);
 
 // Throws input_error, naming the parameter, for settings outside their range.
 tasks::HydroParams hydro_params(const Config& config, int dimension, const std::array<double, 3>& box,

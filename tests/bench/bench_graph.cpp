@@ -9,10 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
-#include "tasks/cell_grid.hpp"
-#include "tasks/task_graph.hpp"
+#include "tasks/cells/cell_grid.hpp"
+#include "tasks/graph/task_graph.hpp"
 
 using namespace sphtask::tasks;
 
@@ -23,11 +24,16 @@ int main(int argc, char** argv) {
   // Cells as the solver makes them for ~48 neighbours: 1.25 kernel supports of a uniform box.
   const double spacing = std::cbrt(1.0 / static_cast<double>(n));
   const CellGrid<3> grid(std::array<double, 3>{1, 1, 1}, 1.25 * 1.825742 * 1.2348 * spacing, n, block);
-  GraphTopology topo;
-  topo.num_blocks = grid.num_blocks();
-  for (const auto& t : grid.pair_tasks()) topo.pair_task_blocks.push_back(t.touched);
+  // The step's phases (solver/solver.hpp) with empty bodies.
+  GraphDeclaration decl;
+  decl.num_blocks = grid.num_blocks();
+  for (const auto& t : grid.pair_tasks()) decl.pair_task_blocks.push_back(t.touched);
   auto noop = [](int) {};
-  GraphBodies bodies{noop, noop, noop, noop, noop, noop, noop, [] {}};
+  using enum PhaseShape;
+  for (const auto& [kind, shape] : {std::pair{"kick1", per_block}, {"drift", per_block}, {"density", pairs},
+                                    {"ghost", per_block}, {"force", pairs}, {"kick2", per_block},
+                                    {"timestep", per_block}, {"collect", single}})
+    decl.phases.push_back({kind, shape, noop, {}});
 
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 16);
   std::printf("particles %zu, cells %d, blocks %d, pair tasks %zu\n", n, grid.num_cells(), grid.num_blocks(),
@@ -36,7 +42,7 @@ int main(int argc, char** argv) {
     tbb::task_arena arena(threads);
     arena.execute([&] {
       const auto t0 = std::chrono::steady_clock::now();
-      TaskGraph g(topo, bodies);
+      TaskGraph g(decl);
       const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::vector<double> times;
       for (int k = 0; k < fires; ++k) {
@@ -46,10 +52,10 @@ int main(int argc, char** argv) {
       }
       std::sort(times.begin(), times.end());
       const double median = times[times.size() / 2];
-      const double nodes = static_cast<double>(g.num_nodes());
+      const double nodes = static_cast<double>(g.nodes().size());
       std::printf("threads %d: %zu nodes, %zu edges; build %.2f ms (%.3f us/node); fire median %.3f ms "
                   "(%.3f us/node, %.3f core-us/node)\n",
-                  threads, g.num_nodes(), g.counts().edges, 1e3 * build, 1e6 * build / nodes, 1e3 * median,
+                  threads, g.nodes().size(), g.edges(), 1e3 * build, 1e6 * build / nodes, 1e3 * median,
                   1e6 * median / nodes, 1e6 * median * threads / nodes);
     });
   }

@@ -11,11 +11,13 @@
 #include <cstdlib>
 #include <random>
 
-#include "tasks/interactions.hpp"
-#include "tasks/physics/kernel.hpp"
+#include "tasks/loops/density_interaction.hpp"
+#include "tasks/loops/pair_loop.hpp"
+#include "tasks/schemes/gadget2/scheme.hpp"
 
 using namespace sphtask::tasks;
 using K = sphtask::physics::CubicSpline<3>;
+using Particles = gadget2::Store;
 
 namespace {
 
@@ -87,21 +89,19 @@ int main(int argc, char** argv) {
   const auto n = static_cast<std::uint32_t>(k * k * k);
   const Range c0{0, n}, c1{n, 2 * n};
   const std::array<double, 3> no_shift{};
-  const DensityView<3> dview(p);
-  const ForceView<3> fview(p);
-  const ForceParams fp;
+  const DensityInteraction<K, true, true, false> density(p);
+  const gadget2::Force<K, true, false, false> force(p, p.Adot, LimiterParams{},
+                                                      gadget2::ForceTerms<K, false>(p, sphtask::physics::ViscosityParams{}, 0));
 
   std::printf("cubic spline 3D, %u particles per cell (k = %d), eta 1.2348, cell width %.2f kernel supports\n", n, k,
               k / (sphtask::physics::kernel_gamma<K> * 1.2348));
   std::printf("%-14s %9s %11s %12s %13s %12s\n", "loop", "candidates", "interacting", "ns/candidate",
               "M inter./s", "us/call");
   const auto self = count_pairs(p, c0, c0, true), pair = count_pairs(p, c0, c1, false);
-  report("density self", seconds_per_call([&] { density_cells<K, true, true>(dview, c0, c0, no_shift, true); }, budget),
-         self);
-  report("density pair", seconds_per_call([&] { density_cells<K, true, true>(dview, c0, c1, no_shift, false); }, budget),
-         pair);
-  report("force self", seconds_per_call([&] { force_cells<K, true>(fview, c0, c0, no_shift, true, fp); }, budget), self);
-  report("force pair", seconds_per_call([&] { force_cells<K, true>(fview, c0, c1, no_shift, false, fp); }, budget), pair);
+  report("density self", seconds_per_call([&] { pair_loop(density, c0, c0, no_shift, true); }, budget), self);
+  report("density pair", seconds_per_call([&] { pair_loop(density, c0, c1, no_shift, false); }, budget), pair);
+  report("force self", seconds_per_call([&] { pair_loop(force, c0, c0, no_shift, true); }, budget), self);
+  report("force pair", seconds_per_call([&] { pair_loop(force, c0, c1, no_shift, false); }, budget), pair);
   // Keep the sums observable so the loops cannot be optimised away.
   double checksum = 0;
   for (std::size_t i = 0; i < p.size(); ++i) checksum += p.rho[i] + p.a[0][i];

@@ -109,7 +109,7 @@ TEST_CASE("a time-step collapse stops with a diagnostic and the last state on di
   const ParticleArrays a = lattice(8, 0.0, 1.0);
   Config c;
   c.scheduler.threads = 2;
-  c.external_potential.type = "point_mass";
+  c.external_potential.type = Potential::point_mass;
   c.external_potential.position = {0.5, 0.5, 0.5};
   c.external_potential.mass = 1;
   c.external_potential.softening = 1e-3;

@@ -3,15 +3,15 @@
 #include <array>
 #include <vector>
 
-#include "tasks/particles.hpp"
-#include "tasks/physics/hydro.hpp"
+#include "tasks/schemes/gadget2/equations.hpp"
+#include "tasks/schemes/gadget2/fields.hpp"
 
 namespace sphtask::test {
 
 // Calls f(i, j, dx) for every i, j and image of j within the largest support of the pair; a box
 // of zero size means open boundaries (no images).
 template <class K, class F>
-void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>& box, F&& f) {
+void for_each_pair_brute(const tasks::gadget2::Store& p, const std::array<double, 3>& box, F&& f) {
   using namespace physics;
   constexpr int D = K::dim;
   const std::size_t n = p.size();
@@ -36,7 +36,7 @@ void for_each_pair_brute(const tasks::Particles& p, const std::array<double, 3>&
 }
 
 template <class K, int D = K::dim>
-std::vector<physics::DensitySums<D>> density_brute(const tasks::Particles& p, const std::array<double, 3>& box) {
+std::vector<physics::DensitySums<D>> density_brute(const tasks::gadget2::Store& p, const std::array<double, 3>& box) {
   using namespace physics;
   std::vector<DensitySums<D>> s(p.size());
   for_each_pair_brute<K>(p, box, [&](std::size_t i, std::size_t j, const Vec<D>& dx, double r2) {
@@ -57,11 +57,12 @@ struct ForceSums {
 };
 
 template <class K, bool Conduction = false>
-std::vector<ForceSums> force_brute(const tasks::Particles& p, const std::array<double, 3>& box,
+std::vector<ForceSums> force_brute(const tasks::gadget2::Store& p, const std::array<double, 3>& box,
                                    const physics::ViscosityParams& visc, double conduction_alpha = 0) {
   using namespace physics;
   constexpr int D = K::dim;
   std::vector<ForceSums> s(p.size());
+  using tasks::gadget2::ForceSide, tasks::gadget2::ForceTerm, tasks::gadget2::force_term;
   auto side = [&](std::size_t i) {
     ForceSide f{1 / p.h[i], p.rho[i], p.pterm[i], p.c[i], p.visc[i]};
     if (Conduction) {

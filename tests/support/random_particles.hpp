@@ -5,17 +5,20 @@
 #include <cmath>
 #include <random>
 
-#include "tasks/particles.hpp"
+#include "tasks/schemes/gadget2/fields.hpp"
+#include "tasks/solver/hydro_solver.hpp"
 
 namespace sphtask::test {
+
+using Store = tasks::gadget2::Store;  // the default scheme's particles
 
 // n particles uniform in the box (one in 17 within 1e-3 of a face), masses and
 // velocities random, h about eta times the mean spacing, force inputs random but physical.
 template <int D>
-tasks::Particles random_particles(std::size_t n, const std::array<double, 3>& box, unsigned seed, double h_spread = 0.3) {
+Store random_particles(std::size_t n, const std::array<double, 3>& box, unsigned seed, double h_spread = 0.3) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  tasks::Particles p;
+  Store p;
   p.resize(n);
   double volume = 1;
   for (int d = 0; d < D; ++d) volume *= box[d];
@@ -40,8 +43,8 @@ tasks::Particles random_particles(std::size_t n, const std::array<double, 3>& bo
 }
 
 // A cubic (square, linear) lattice of n_side^D particles of mass 1 at cell centres of a box.
-template <int D> tasks::Particles lattice(int n_side, double box_side, double h_factor = 1.0) {
-  tasks::Particles p;
+template <int D> Store lattice(int n_side, double box_side, double h_factor = 1.0) {
+  Store p;
   std::size_t n = 1;
   for (int d = 0; d < D; ++d) n *= n_side;
   p.resize(n);
@@ -57,6 +60,38 @@ template <int D> tasks::Particles lattice(int n_side, double box_side, double h_
     p.A[i] = p.A_pred[i] = 1;
     p.id[i] = static_cast<std::int64_t>(i + 1);
   }
+  return p;
+}
+
+// What make_hydro_solver() takes: the core fields and A as the initial internal energy.
+inline tasks::InitialParticles initial(Store p) {
+  tasks::InitialParticles ip;
+  for (int d = 0; d < 3; ++d) {
+    ip.x[d] = std::move(p.x[d]);
+    ip.v[d] = std::move(p.v[d]);
+  }
+  ip.m = std::move(p.m);
+  ip.h = std::move(p.h);
+  ip.id = std::move(p.id);
+  ip.thermal = std::move(p.A);
+  return ip;
+}
+
+// A copy of a solver's particles, field by field through its public field views.
+inline Store particles_of(const tasks::HydroSolver& solver) {
+  Store p;
+  p.resize(solver.size());
+  p.for_each_field([&](const tasks::FieldInfo& info, std::span<tasks::Column* const> cols) {
+    tasks::FieldColumns f;
+    try {
+      f = solver.field(info.name);
+    } catch (const std::invalid_argument&) {
+      return;  // an optional field this run does not use
+    }
+    for (int k = 0; k < info.ncomp; ++k) cols[k]->assign(f.data[k], f.data[k] + f.size);
+  });
+  const auto ids = solver.ids();
+  p.id.assign(ids.begin(), ids.end());
   return p;
 }
 

@@ -7,17 +7,30 @@
 
 #include "../support/brute_force.hpp"
 #include "../support/random_particles.hpp"
-#include "tasks/cell_grid.hpp"
-#include "tasks/interactions.hpp"
+#include "tasks/cells/cell_grid.hpp"
+#include "tasks/loops/density_interaction.hpp"
+#include "tasks/loops/pair_loop.hpp"
+#include "tasks/schemes/gadget2/scheme.hpp"
 
 using namespace sphtask;
 using tasks::Range;
+using test::Store;
 
 namespace {
 
-template <int D> void clear_outputs(tasks::Particles& p) {
+// The density and Gadget-2 force interactions, symmetric or one-sided, without time bins.
+template <class K, bool Symmetric> tasks::DensityInteraction<K, Symmetric, true, false> density(Store& p) {
+  return tasks::DensityInteraction<K, Symmetric, true, false>(p);
+}
+template <class K, bool Symmetric, bool Conduction>
+tasks::gadget2::Force<K, Symmetric, Conduction, false> force(Store& p, double conduction_alpha) {
+  const tasks::gadget2::ForceTerms<K, Conduction> terms(p, physics::ViscosityParams{3.0}, conduction_alpha);
+  return {p, p.Adot, tasks::LimiterParams{}, terms};
+}
+
+template <int D> void clear_outputs(Store& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    tasks::DensityView<D>(p).clear(i);
+    tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false>(p).clear(i);
     for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
     p.Adot[i] = p.v_sig[i] = 0;
   }
@@ -29,7 +42,7 @@ bool close(double a, double b, double scale = 0) {
 }
 
 // All output fields of two stores are identical bit for bit.
-void require_same_outputs(const tasks::Particles& a, const tasks::Particles& b) {
+void require_same_outputs(const Store& a, const Store& b) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     REQUIRE(a.rho[i] == b.rho[i]);
     REQUIRE(a.rho_dh[i] == b.rho_dh[i]);
@@ -46,7 +59,7 @@ void require_same_outputs(const tasks::Particles& a, const tasks::Particles& b) 
 }
 
 // Conduction needs the predicted u and P of every particle.
-void add_conduction_inputs(tasks::Particles& p) {
+void add_conduction_inputs(Store& p) {
   p.allocate_optional("u_pred");
   p.allocate_optional("P");
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -58,29 +71,28 @@ void add_conduction_inputs(tasks::Particles& p) {
 template <class K, bool Conduction> void symmetric_equals_two_one_sided() {
   constexpr int D = K::dim;
   // Two cells' worth of particles in a small box so that most pairs interact.
-  tasks::Particles sym = test::random_particles<D>(120, {1, 1, 1}, 7, 0.8);
+  Store sym = test::random_particles<D>(120, {1, 1, 1}, 7, 0.8);
   for (std::size_t i = 0; i < sym.size(); ++i) sym.h[i] *= 1.5;
   if (Conduction) add_conduction_inputs(sym);
   clear_outputs<D>(sym);
-  tasks::Particles one = sym;
+  Store one = sym;
   const Range ci{0, 70}, cj{70, 120};
   const std::array<double, D> zero{};
-  const tasks::ForceParams fp{{3.0}, 1.0};
 
   // Pair of cells.
-  tasks::density_cells<K, true>(tasks::DensityView<D>(sym), ci, cj, zero, false);
-  tasks::density_cells<K, false>(tasks::DensityView<D>(one), ci, cj, zero, false);
-  tasks::density_cells<K, false>(tasks::DensityView<D>(one), cj, ci, zero, false);
-  tasks::force_cells<K, true, Conduction>(tasks::ForceView<D>(sym), ci, cj, zero, false, fp);
-  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), ci, cj, zero, false, fp);
-  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), cj, ci, zero, false, fp);
+  tasks::pair_loop(density<K, true>(sym), ci, cj, zero, false);
+  tasks::pair_loop(density<K, false>(one), ci, cj, zero, false);
+  tasks::pair_loop(density<K, false>(one), cj, ci, zero, false);
+  tasks::pair_loop(force<K, true, Conduction>(sym, 1.0), ci, cj, zero, false);
+  tasks::pair_loop(force<K, false, Conduction>(one, 1.0), ci, cj, zero, false);
+  tasks::pair_loop(force<K, false, Conduction>(one, 1.0), cj, ci, zero, false);
   require_same_outputs(sym, one);
 
   // A cell with itself, on top of the pair sums.
-  tasks::density_cells<K, true>(tasks::DensityView<D>(sym), ci, ci, zero, true);
-  tasks::density_cells<K, false>(tasks::DensityView<D>(one), ci, ci, zero, true);
-  tasks::force_cells<K, true, Conduction>(tasks::ForceView<D>(sym), ci, ci, zero, true, fp);
-  tasks::force_cells<K, false, Conduction>(tasks::ForceView<D>(one), ci, ci, zero, true, fp);
+  tasks::pair_loop(density<K, true>(sym), ci, ci, zero, true);
+  tasks::pair_loop(density<K, false>(one), ci, ci, zero, true);
+  tasks::pair_loop(force<K, true, Conduction>(sym, 1.0), ci, ci, zero, true);
+  tasks::pair_loop(force<K, false, Conduction>(one, 1.0), ci, ci, zero, true);
   require_same_outputs(sym, one);
 
   // Not a vacuous comparison: most particles have neighbours.
@@ -96,7 +108,7 @@ template <class K, bool Conduction> void symmetric_equals_two_one_sided() {
 template <class K, bool Conduction = false>
 void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned seed, bool open = false) {
   constexpr int D = K::dim;
-  tasks::Particles p = test::random_particles<D>(n, box, seed);
+  Store p = test::random_particles<D>(n, box, seed);
   if (Conduction) add_conduction_inputs(p);
   clear_outputs<D>(p);
   const double h_max = *std::max_element(p.h.begin(), p.h.end());
@@ -110,20 +122,19 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
   }
   tasks::CellGrid<D> grid(region, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(p);
-  const tasks::ForceParams fp{{3.0}, Conduction ? 1.0 : 0.0};
+  const double conduction_alpha = Conduction ? 1.0 : 0.0;
   // What a step does: boxes and supports per sub-cell, then all density tasks, then (the force
   // reads rho) all force tasks.
   std::vector<tasks::Bounds<D>> bounds(grid.num_cells() * tasks::CellGrid<D>::subcells);
   for (int c = 0; c < grid.num_cells(); ++c)
     for (int s = 0; s < tasks::CellGrid<D>::subcells; ++s)
       bounds[c * tasks::CellGrid<D>::subcells + s] = tasks::bounds_of<K>(p, grid.subcell_begin(c, s), grid.subcell_end(c, s));
+  for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(density<K, true>(p), grid, bounds, task, false);
   for (const auto& task : grid.pair_tasks())
-    tasks::density_pair_task<K, true>(grid, bounds, tasks::DensityView<D>(p), task);
-  for (const auto& task : grid.pair_tasks())
-    tasks::force_pair_task<K, Conduction>(grid, bounds, tasks::ForceView<D>(p), task, fp);
+    tasks::pair_task_loop(force<K, true, Conduction>(p, conduction_alpha), grid, bounds, task, false);
   const std::array<double, 3> images = open ? std::array<double, 3>{} : box;
   const auto rho = test::density_brute<K>(p, images);
-  const auto force = test::force_brute<K, Conduction>(p, images, fp.viscosity, fp.conduction_alpha);
+  const auto force = test::force_brute<K, Conduction>(p, images, physics::ViscosityParams{3.0}, conduction_alpha);
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     REQUIRE(close(p.rho[i], rho[i].rho));

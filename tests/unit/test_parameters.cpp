@@ -55,7 +55,8 @@ Scheduler:
   CHECK(s.config.time_integration.dt_max == 1e-3);
   CHECK(s.plan.snapshot_times == std::vector<double>{0.01, 0.02});
   CHECK(s.plan.snapshot_dt == 0.01);
-  CHECK(s.config.sph.kernel == "wendland_c2");
+  CHECK(s.config.sph.kernel == Kernel::wendland_c2);
+  CHECK(s.config.external_potential.type == Potential::constant);
   CHECK(s.config.sph.resolution_eta == 1.5);
   CHECK(s.config.sph.CFL_condition == 0.05);  // the override wins
   CHECK(s.config.external_potential.acceleration == std::array<double, 3>{0, -1, 0});
@@ -97,6 +98,16 @@ TEST_CASE("unknown keys, bad values and malformed files are errors that name the
   CHECK(e.find("Scheduler:threads: '2.5' is not an integer") != std::string::npos);
   e = error_of("ExternalPotential:\n  position: [1, 2]\n");
   CHECK(e.find("expected a list of 3 numbers") != std::string::npos);
+  // Names of kernels, viscosity switches, potentials and schemes are checked where they are read.
+  e = error_of("SPH:\n  kernel: gaussian\n");
+  CHECK(e.find("line 2: SPH:kernel: 'gaussian' is not one of: cubic_spline, quintic_spline, wendland_c2") !=
+        std::string::npos);
+  e = error_of("", {"SPH:viscosity=none"});
+  CHECK(e.find("SPH:viscosity: 'none' is not one of: constant, balsara, morris_monaghan") != std::string::npos);
+  e = error_of("", {"ExternalPotential:type=disc"});
+  CHECK(e.find("ExternalPotential:type: 'disc' is not one of: none, constant, point_mass") != std::string::npos);
+  e = error_of("", {"SPH:scheme=sphenix"});
+  CHECK(e.find("SPH:scheme: 'sphenix' is not one of: gadget2, density_energy") != std::string::npos);
 }
 
 TEST_CASE("settings out of range are refused when an engine is made, naming the parameter") {
@@ -105,9 +116,9 @@ TEST_CASE("settings out of range are refused when an engine is made, naming the 
   a.velocity = std::vector<double>(6, 0.0);
   a.mass = {1, 1};
   a.internal_energy = {1, 1};
-  auto error_for = [&](const std::string& override) {
+  auto error_for = [&](const std::string& override, const std::string& more = "Scheduler:threads=1") {
     Scene s;
-    apply_overrides(s, {override});
+    apply_overrides(s, {override, more});
     try {
       Engine::from_arrays(a, s.config);
     } catch (const input_error& e) {
@@ -116,8 +127,9 @@ TEST_CASE("settings out of range are refused when an engine is made, naming the 
     return std::string("(no error)");
   };
   CHECK(error_for("SPH:CFL_condition=-1").find("SPH:CFL_condition = -1 must be in (0, 1]") != std::string::npos);
-  CHECK(error_for("SPH:kernel=gaussian").find("SPH:kernel = 'gaussian' is not one of") != std::string::npos);
-  CHECK(error_for("SPH:viscosity=none").find("SPH:viscosity = 'none' is not one of") != std::string::npos);
+  // A scheme refuses the options it does not model.
+  CHECK(error_for("SPH:scheme=density_energy", "SPH:conduction_alpha=1").find("not available with SPH:scheme") !=
+        std::string::npos);
   CHECK(error_for("EoS:gamma=1").find("EoS:gamma = 1 must be > 1") != std::string::npos);
   CHECK(error_for("ExternalPotential:type=point_mass").find("ExternalPotential:mass") != std::string::npos);
 }

@@ -6,7 +6,7 @@
 
 #include "../support/brute_force.hpp"
 #include "../support/random_particles.hpp"
-#include "tasks/hydro_solver.hpp"
+#include "tasks/solver/hydro_solver.hpp"
 
 using namespace sphtask;
 
@@ -36,12 +36,11 @@ template <int D> double lattice_kernel_sum(double h, double dx) {
 
 // Returns the largest |rho / rho_lattice - 1|, after checking rho against the direct kernel sum.
 template <int D> double lattice_density(int n_side, double eta) {
-  tasks::Particles p = test::lattice<D>(n_side, 1.0, 1.3);  // start from a poor guess of h
   tasks::HydroParams prm = params<D>(1.0);
   prm.eta = eta;
-  auto solver = tasks::make_hydro_solver(std::move(p), prm);
-  solver->initialise(false);
-  const tasks::Particles& q = solver->particles();
+  auto solver = tasks::make_hydro_solver(test::initial(test::lattice<D>(n_side, 1.0, 1.3)), prm);  // a poor guess of h
+  solver->initialise();
+  const test::Store q = test::particles_of(*solver);
   const double rho_lattice = std::pow(n_side, D);  // unit masses in a unit box
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -54,12 +53,11 @@ template <int D> double lattice_density(int n_side, double eta) {
 // Newton's step |f / f'| at the converged h, with the sums recomputed by brute force.
 template <int D> void h_reaches_target() {
   const std::array<double, 3> box{1, 1, 1};
-  tasks::Particles p = test::random_particles<D>(D == 3 ? 3000 : 800, box, 11, 1.0);
   tasks::HydroParams prm = params<D>(1.0);
-  auto solver = tasks::make_hydro_solver(std::move(p), prm);
-  const tasks::StepReport rep = solver->initialise(false);
+  auto solver = tasks::make_hydro_solver(test::initial(test::random_particles<D>(D == 3 ? 3000 : 800, box, 11, 1.0)), prm);
+  const tasks::StepReport rep = solver->initialise();
   CHECK(rep.ghost_recomputed > 0);  // the iteration really iterated
-  const tasks::Particles& q = solver->particles();
+  const test::Store q = test::particles_of(*solver);
   const auto sums = test::density_brute<physics::CubicSpline<D>>(q, box);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -75,11 +73,10 @@ template <int D> void h_reaches_target() {
 
 template <int D> void graph_equals_brute_force() {
   const std::array<double, 3> box{1, 1, 1};
-  tasks::Particles p = test::random_particles<D>(D == 3 ? 4000 : 1000, box, 5);
   tasks::HydroParams prm = params<D>(1.0);
-  auto solver = tasks::make_hydro_solver(std::move(p), prm);
-  solver->initialise(false);
-  const tasks::Particles& q = solver->particles();
+  auto solver = tasks::make_hydro_solver(test::initial(test::random_particles<D>(D == 3 ? 4000 : 1000, box, 5)), prm);
+  solver->initialise();
+  const test::Store q = test::particles_of(*solver);
   using K = physics::CubicSpline<D>;
   const auto sums = test::density_brute<K>(q, box);
   const auto force = test::force_brute<K>(q, box, prm.viscosity_params);

@@ -37,20 +37,34 @@ SPHTASK_API std::string_view version();  // SPHTASK_VERSION_STRING of the librar
 
 inline constexpr double unlimited = std::numeric_limits<double>::infinity();
 
+// Kernels in SWIFT's smoothing-length convention (the Wendland C2 kernel in 2D and 3D only).
+enum class Kernel { cubic_spline, quintic_spline, wendland_c2 };
+// constant: alpha; balsara: alpha times the Balsara factor (Gadget-2); morris_monaghan: a
+// per-particle alpha in [alpha_min, alpha_max] evolved by the Morris-Monaghan switch, times Balsara.
+enum class Viscosity { constant, balsara, morris_monaghan };
+enum class Potential { none, constant, point_mass };
+
+// The names the parameter file uses for them ("cubic_spline", ...).
+SPHTASK_API std::string_view name_of(Kernel k);
+SPHTASK_API std::string_view name_of(Viscosity v);
+SPHTASK_API std::string_view name_of(Potential p);
+// The registered SPH schemes (SPH:scheme), the default first: gadget2 (Gadget-2 entropy SPH),
+// density_energy (density-energy SPH with grad-h terms, Price 2012).
+SPHTASK_API std::vector<std::string> schemes();
+
 // The engine's settings, in the sections and with the names and defaults of the parameter file
 // (SPH:resolution_eta is config.sph.resolution_eta). Only what a scene switches on is computed.
 struct Config {
   struct SPH {
-    std::string kernel = "cubic_spline";     // cubic_spline | quintic_spline | wendland_c2 (2D, 3D)
+    std::string scheme = "gadget2";          // one of schemes()
+    Kernel kernel = Kernel::cubic_spline;
     double resolution_eta = 1.2348;          // h = eta (m/rho)^(1/D): ~48 neighbours in 3D (cubic)
     double h_tolerance = 1e-4;
     int max_ghost_iterations = 30;
     double h_max = unlimited;
     double CFL_condition = 0.1;
     double max_volume_change = 1.4;
-    // constant: alpha; balsara: alpha times the Balsara factor (Gadget-2); morris_monaghan: a
-    // per-particle alpha in [alpha_min, alpha_max] evolved by the Morris-Monaghan switch, times Balsara.
-    std::string viscosity = "balsara";
+    Viscosity viscosity = Viscosity::balsara;
     double viscosity_alpha = 0.8;
     double viscosity_alpha_min = 0.1;
     double viscosity_alpha_max = 2.0;
@@ -74,7 +88,7 @@ struct Config {
     bool periodic = true;                    // false: open boundaries, nothing wraps
   } initial_conditions;
   struct ExternalPotential {
-    std::string type = "none";               // none | constant | point_mass
+    Potential type = Potential::none;
     std::array<double, 3> acceleration{};    // constant
     std::array<double, 3> position{};        // point mass (G = 1 unless set)
     double mass = 0, softening = 0, G = 1;
@@ -140,12 +154,14 @@ struct MemoryStats {
   std::size_t peak_rss_bytes = 0;  // whole process
 };
 
-// One task node: kind (kick1, drift, density, ghost, force, kick2, timestep, collect, fan), its
-// block or pair task, the particles it works on, and, in a recorded step, when and where it ran.
+// One task node: its kind (the phase it belongs to: kick1, drift, density, ghost, force, kick2,
+// timestep, collect, or any phase a scheme declares; fan for the start and the fan-out/fan-in
+// nodes), its block or pair task, the particles it works on, and, in a recorded step, when and
+// where it ran.
 struct TaskRecord {
-  std::string_view kind;
+  std::string kind;
   int node = -1;              // index in the graph
-  int a = -1, b = -1;         // block, or pair-task index
+  int index = -1;             // block or pair-task index (-1 for single nodes)
   std::size_t particles = 0;
   int thread = -1;            // this_task_arena::current_thread_index(); -1 if not recorded
   std::int64_t t0_ns = 0, t1_ns = 0;

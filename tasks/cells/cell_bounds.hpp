@@ -5,7 +5,7 @@
 #include <array>
 #include <limits>
 
-#include "tasks/particles.hpp"
+#include "tasks/particles/particles.hpp"
 #include "tasks/physics/kernel.hpp"
 
 namespace sphtask::tasks {
@@ -17,7 +17,7 @@ template <int D> struct Bounds {
 };
 
 // Bounding box of particles [begin, end); support from their h.
-template <class K> Bounds<K::dim> bounds_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+template <class K> Bounds<K::dim> bounds_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
   constexpr int D = K::dim;
   Bounds<D> b;
   b.lo.fill(std::numeric_limits<double>::infinity());
@@ -34,7 +34,7 @@ template <class K> Bounds<K::dim> bounds_of(const Particles& p, std::uint32_t be
   return b;
 }
 
-template <class K> double support_of(const Particles& p, std::uint32_t begin, std::uint32_t end) {
+template <class K> double support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
   double h_max = 0;
   for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
   return physics::kernel_gamma<K> * h_max;

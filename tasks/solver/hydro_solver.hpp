@@ -1,22 +1,26 @@
 #pragma once
-// The hydro solver: particles, cell grid and task graph for one dimension (a template parameter
-// inside, chosen once from the IC), behind a dimension-free interface for the engine.
-// It decides when to re-sort particles into cells and when the grid (and so the graph) must
-// change; the engine decides the time step, outputs and everything about the run.
+// The hydro solver behind a dimension- and scheme-free interface for the engine: particles, cell
+// grid, the scheme and the task graph for one dimension, kernel and scheme (template parameters
+// inside, chosen once from the parameters through the scheme registry). It decides the time step
+// (the collect node), when to re-sort particles into cells and when the grid (and so the graph)
+// must change; the engine decides when to stop, write outputs and checkpoints.
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "tasks/particles.hpp"
-#include "tasks/physics/hydro.hpp"
+#include "tasks/graph/task_graph.hpp"
+#include "tasks/particles/particles.hpp"
 #include "tasks/physics/potential.hpp"
-#include "tasks/task_graph.hpp"
+#include "tasks/physics/viscosity.hpp"
 
 namespace sphtask::tasks {
 
@@ -29,6 +33,7 @@ enum class KernelType { cubic_spline, quintic_spline, wendland_c2 };
 enum class ViscosityModel { constant, balsara, morris_monaghan };
 
 struct HydroParams {
+  std::string scheme = "gadget2";    // a name in scheme_names()
   int dimension = 3;
   std::array<double, 3> box{1, 1, 1};
   bool periodic = true;              // false: open boundaries (cells cover the particles)
@@ -58,6 +63,15 @@ struct HydroParams {
   double cell_margin = 1.25;         // new cells are this much wider than the largest support
 };
 
+// The initial particles: the core fields and the IC's thermal variable, which the scheme takes.
+struct InitialParticles {
+  Vector3 x, v;
+  Column m, h;
+  std::vector<std::int64_t> id;
+  Column thermal;              // internal energy u per unit mass, or the entropy A if entropy_given
+  bool entropy_given = false;
+};
+
 struct StepReport {
   double time = 0;                   // after the step
   double dt = 0;                     // the step's length (the time all active particles moved on)
@@ -65,56 +79,89 @@ struct StepReport {
   std::uint64_t updated = 0;         // particles whose step ended here
   bool synchronised = false;         // every particle's step ended here
   int min_bin = 0, max_bin = 0;      // time bins in use after the step
-  std::int64_t dt_limiter_id = -1;   // particle with the shortest time step
   int ghost_iterations = 0;          // most density evaluations any particle needed
   std::uint64_t ghost_recomputed = 0;
   std::uint64_t h_capped = 0;        // particles held at the largest h the cells allow
-  bool sorted = false, regridded = false;
-  double h_max = 0;
+  bool sorted = false;               // particles re-sorted into cells before the step
 };
 
 struct GridInfo {
   std::array<int, 3> cells{1, 1, 1}, blocks{1, 1, 1};
   double cell_width = 0;
   std::size_t pair_tasks = 0;
-  GraphCounts graph;
-  std::size_t graph_nodes = 0;
   int graph_builds = 0;
 };
 
+// A field of the current state: its component arrays (valid until the next step).
+struct FieldColumns {
+  std::string_view name;
+  int components = 1;
+  std::array<const double*, 3> data{};
+  std::size_t size = 0;
+};
+
+// A snapshot dataset: stored columns, stored integers, or values computed a chunk at a time.
+struct OutputField {
+  std::string name, description;
+  std::array<float, 5> units{};  // exponents of mass, length, time, current, temperature
+  int components = 1;
+  std::array<const double*, 3> columns{};
+  const std::int64_t* integers = nullptr;
+  std::function<void(std::size_t first, std::size_t count, double* out)> fill;  // count x components
+};
+
+// One /HydroScheme attribute: a number or a text.
+struct SchemeAttribute {
+  std::string name;
+  double number = 0;
+  std::string text;
+};
+
 // A solver's whole state as named byte strings (a checkpoint's content).
-using SolverState = std::map<std::string, std::vector<std::byte>>;
+using Checkpoint = std::map<std::string, std::vector<std::byte>>;
 
 class HydroSolver {
  public:
   virtual ~HydroSolver() = default;
-  // Everything the next steps depend on: particles in their order, the cell grid and its ranges,
-  // the time line and the blocks' summaries; restore_hydro_solver() continues bit for bit.
-  virtual SolverState save() const = 0;
-  // The first pass at dt = 0: rho^0, h^0, then A^0 from u (unless the IC gave entropies),
-  // a^0, Adot^0 and dt^0. Call once, before step().
-  virtual StepReport initialise(bool entropy_given) = 0;
+  // The first pass at dt = 0: rho^0, h^0, then the scheme's thermal state (A^0 from u for
+  // Gadget-2), a^0, its rates and dt^0. Call once, before step().
+  virtual StepReport initialise() = 0;
   // Only the cell grid and the graph of the first pass (for a dry run); fires nothing.
   virtual void prepare() = 0;
   // One step: every particle whose time step ends first (or, if t_limit comes before that,
   // every particle, cut short to end exactly at t_limit) is kicked, drifted, and updated; the
   // others are drifted and predicted. `step` numbers it in diagnostics.
   virtual StepReport step(double t_limit, std::int64_t step, bool record_timeline) = 0;
+  // Everything the next steps depend on: particles in their order, the cell grid and its ranges,
+  // the time bins and the blocks' summaries, with a format version and the signature of the
+  // scheme and its parameters; restore_hydro_solver() continues bit for bit.
+  virtual Checkpoint save() const = 0;
 
-  virtual const Particles& particles() const = 0;
-  virtual double kernel_gamma() const = 0;  // H / h of the kernel in use
+  virtual std::size_t size() const = 0;
+  virtual std::span<const std::int64_t> ids() const = 0;
+  // The stored fields in use and the scheme's derived ones (u, P, ...), by name.
+  virtual std::vector<std::string> field_names() const = 0;
+  // Throws std::invalid_argument for a name that is not a field or not used by this scheme.
+  virtual FieldColumns field(std::string_view name) const = 0;
+  virtual std::vector<OutputField> snapshot_fields() const = 0;
+  virtual std::vector<SchemeAttribute> describe() const = 0;  // for /HydroScheme
+  virtual std::size_t particle_bytes() const = 0;
+
   virtual GridInfo grid_info() const = 0;
-  virtual const std::vector<TaskRecord>& timeline() const = 0;
-  virtual const std::vector<std::vector<std::size_t>>& graph_successors() const = 0;
+  virtual const TaskGraph& graph() const = 0;
   // Particles each node works on (its block, or the blocks its pair task touches), by node.
   virtual std::vector<std::size_t> node_particles() const = 0;
 };
 
-// Particles need x, v, m, h, id, and u (or A when entropy_given) stored in A.
-std::unique_ptr<HydroSolver> make_hydro_solver(Particles particles, const HydroParams& params);
+// The registered schemes' names (SPH:scheme), the default first.
+std::vector<std::string_view> scheme_names();
+
+// Throws std::invalid_argument when the scheme is unknown or refuses the parameters.
+std::unique_ptr<HydroSolver> make_hydro_solver(InitialParticles particles, const HydroParams& params);
 
 // A solver continuing from save(); params must be those it was saved with. Throws
-// std::invalid_argument when the state is incomplete or does not fit the parameters.
-std::unique_ptr<HydroSolver> restore_hydro_solver(const SolverState& state, const HydroParams& params);
+// std::invalid_argument naming what does not fit: a format or signature that is not this
+// build's and these parameters', missing or malformed parts.
+std::unique_ptr<HydroSolver> restore_hydro_solver(const Checkpoint& state, const HydroParams& params);
 
 }  // namespace sphtask::tasks

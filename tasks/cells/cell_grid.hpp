@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tasks/particles.hpp"
+#include "tasks/particles/particles.hpp"
 
 namespace sphtask::tasks {
 
@@ -66,7 +66,9 @@ template <int D> class CellGrid {
   int num_blocks() const { return static_cast<int>(block_first_cell_.size()) - 1; }
 
   // Sorts particles by cell (stable counting sort), wrapping positions into a periodic box first.
-  void sort(Particles& p);
+  template <class Store> void sort(Store& p) { p.permute(sort_order(p.x)); }
+  // The sort's permutation (new position k holds old position order[k]), after wrapping x.
+  std::vector<std::uint32_t> sort_order(Vector3& x);
 
   static constexpr int subcells = 1 << D;
 

@@ -1,31 +1,27 @@
-#include "tasks/cell_grid.hpp"
+#include "tasks/cells/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "tasks/cells/neighbour_offsets.hpp"
+
 namespace sphtask::tasks {
 
 namespace {
 
-// Offsets o in {-1,0,1}^D whose first non-zero component is positive: one of each +-o pair.
-template <int D> std::vector<std::array<int, D>> half_shell() {
+// Offsets o in {-1,0,1}^D whose first non-zero component is positive: one of each +-o pair, after
+// the zero offset (the cell with itself).
+template <int D> std::vector<std::array<int, D>> self_and_half_shell() {
   std::vector<std::array<int, D>> out;
-  std::array<int, D> o{};
-  const int total = static_cast<int>(std::pow(3, D));
-  for (int k = 0; k < total; ++k) {
-    int r = k;
-    for (int d = D - 1; d >= 0; --d) {
-      o[d] = r % 3 - 1;
-      r /= 3;
-    }
+  for (const auto& o : neighbour_offsets<D>())
     for (int d = 0; d < D; ++d) {
       if (o[d] == 0) continue;
       if (o[d] > 0) out.push_back(o);
       break;
     }
-  }
+  out.insert(out.begin(), std::array<int, D>{});
   return out;
 }
 
@@ -119,33 +115,21 @@ template <int D> void CellGrid<D>::build_pair_tasks() {
   std::vector<PairTask<D>> by_owner(blocks);
   for (int b = 0; b < blocks; ++b) by_owner[b].owner = b;
 
-  std::vector<std::array<int, D>> offsets = half_shell<D>();
-  offsets.insert(offsets.begin(), std::array<int, D>{});  // the cell with itself
+  const std::vector<std::array<int, D>> offsets = self_and_half_shell<D>();
   for (int ci = 0; ci < num_cells(); ++ci) {
     const std::array<int, D>& a = coord_[ci];
     for (const auto& o : offsets) {
-      std::array<int, D> c, corner;
-      std::array<double, D> shift{};
-      bool outside = false;
+      const Neighbour<D> nb = neighbour_of<D>(a, o, n_);
+      if (nb.wrapped && !region_.periodic) continue;
+      std::array<int, D> corner;  // the lower corner of the two cells, wrapped
       for (int d = 0; d < D; ++d) {
-        c[d] = a[d] + o[d];
-        corner[d] = std::min(a[d], c[d]);
-        if (c[d] >= n_[d]) {
-          c[d] -= n_[d];
-          shift[d] = region_.size[d];
-          outside = true;
-        } else if (c[d] < 0) {
-          c[d] += n_[d];
-          shift[d] = -region_.size[d];
-          outside = true;
-        }
+        corner[d] = a[d] + std::min(o[d], 0);
         if (corner[d] < 0) corner[d] += n_[d];
       }
-      if (outside && !region_.periodic) continue;
-      const int cj = cell_id(c);
+      const int cj = cell_id(nb.at);
       PairTask<D>& t = by_owner[block_of(corner)];
-      t.pairs.push_back({static_cast<std::uint32_t>(ci), static_cast<std::uint32_t>(cj), shift});
-      for (int blk : {block_of(a), block_of(c)})
+      t.pairs.push_back({static_cast<std::uint32_t>(ci), static_cast<std::uint32_t>(cj), image_shift<D>(nb, region_.size)});
+      for (int blk : {block_of(a), block_of(nb.at)})
         if (std::find(t.touched.begin(), t.touched.end(), blk) == t.touched.end()) t.touched.push_back(blk);
     }
   }
@@ -178,55 +162,37 @@ template <int D> int CellGrid<D>::subcell_of(const std::array<double, 3>& x) con
   return cell_id(c) * subcells + sub;
 }
 
-template <int D> void CellGrid<D>::sort(Particles& p) {
-  const std::size_t n = p.size();
+template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) {
+  const std::size_t n = x[0].size();
   const int keys = num_cells() * subcells;
   std::vector<std::uint32_t> key(n);
   std::vector<std::uint32_t> count(keys + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    std::array<double, 3> x{p.x[0][i], p.x[1][i], p.x[2][i]};
+    std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
     if (region_.periodic)
       for (int d = 0; d < D; ++d) {
         // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
         const double L = region_.size[d];
-        double& xd = p.x[d][i];
+        double& xd = x[d][i];
         xd -= L * std::floor(xd / L);
         if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
-        x[d] = xd;
+        xi[d] = xd;
       }
-    key[i] = static_cast<std::uint32_t>(subcell_of(x));
+    key[i] = static_cast<std::uint32_t>(subcell_of(xi));
     ++count[key[i] + 1];
   }
   for (int k = 0; k < keys; ++k) count[k + 1] += count[k];
   sub_start_ = count;
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[count[key[i]]++] = static_cast<std::uint32_t>(i);
-  p.permute(order);
+  return order;
 }
 
 template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>::stencil(int cell) const {
   std::vector<std::pair<int, std::array<double, D>>> out;
-  const std::array<int, D>& a = coord_[cell];
-  const int total = static_cast<int>(std::pow(3, D));
-  for (int k = 0; k < total; ++k) {
-    std::array<int, D> c;
-    std::array<double, D> shift{};
-    bool outside = false;
-    int r = k;
-    for (int d = D - 1; d >= 0; --d) {
-      c[d] = a[d] + r % 3 - 1;
-      r /= 3;
-      if (c[d] >= n_[d]) {
-        c[d] -= n_[d];
-        shift[d] = region_.size[d];
-        outside = true;
-      } else if (c[d] < 0) {
-        c[d] += n_[d];
-        shift[d] = -region_.size[d];
-        outside = true;
-      }
-    }
-    if (!outside || region_.periodic) out.emplace_back(cell_id(c), shift);
+  for (const auto& o : neighbour_offsets<D>()) {
+    const Neighbour<D> nb = neighbour_of<D>(coord_[cell], o, n_);
+    if (!nb.wrapped || region_.periodic) out.emplace_back(cell_id(nb.at), image_shift<D>(nb, region_.size));
   }
   return out;
 }
@@ -244,21 +210,11 @@ template <int D> std::vector<int> CellGrid<D>::block_neighbours(int b) const {
     r /= nb_[d];
   }
   std::vector<int> out;
-  const int total = static_cast<int>(std::pow(3, D));
-  for (int k = 0; k < total; ++k) {
-    int id = 0, r = k;
-    bool outside = false;
-    std::array<int, D> o;
-    for (int d = D - 1; d >= 0; --d) {
-      o[d] = c[d] + r % 3 - 1;
-      r /= 3;
-      if (o[d] < 0 || o[d] >= nb_[d]) {
-        outside = true;
-        o[d] = (o[d] + nb_[d]) % nb_[d];
-      }
-    }
-    if (outside && !region_.periodic) continue;
-    for (int d = 0; d < D; ++d) id = id * nb_[d] + o[d];
+  for (const auto& o : neighbour_offsets<D>()) {
+    const Neighbour<D> nb = neighbour_of<D>(c, o, nb_);
+    if (nb.wrapped && !region_.periodic) continue;
+    int id = 0;
+    for (int d = 0; d < D; ++d) id = id * nb_[d] + nb.at[d];
     if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
   }
   return out;

@@ -1,16 +1,14 @@
 #pragma once
-// Gadget-2 entropy SPH as pure functions on values (the contract of SWIFT's hydro_iact.h,
-// without its particle structs): the density sums, their end, one step of the smoothing-length
-// iteration, the force preparation, the pairwise force and its end.
-// References: Springel & Hernquist 2002 (SH02, MNRAS 333, 649), Springel 2005 (S05, MNRAS 364,
-// 1105), Balsara 1995, Monaghan 1997 (signal-velocity viscosity).
+// The SPH density sums and the smoothing-length iteration as pure functions on values (the
+// density half of SWIFT's hydro_iact.h / hydro.h contract): every scheme here estimates the
+// density the same way (Springel & Hernquist 2002, SH02, MNRAS 333, 649; Springel 2005, S05,
+// MNRAS 364, 1105) and keeps a fixed neighbour number.
 // Conventions: dx = x_i - x_j, dv = v_i - v_j, r = |dx|; u = r / h; w_hat as in kernel.hpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "tasks/physics/eos.hpp"
 #include "tasks/physics/kernel.hpp"
 
 namespace sphtask::physics {
@@ -91,6 +89,14 @@ template <class K> inline DensitySums<K::dim> end_density(DensitySums<K::dim> s,
   return s;
 }
 
+// The grad-h factor f = 1 / (1 + h/(D rho) d rho/dh) (SH02 eq. 8), with Gadget-2's guard
+// (density.c): where the h-derivative term approaches -1 the factor would blow up (irregular
+// particle sets, mostly in 1D); fall back to f = 1 there.
+template <int D> inline double grad_h_factor(const DensitySums<D>& s, double h) {
+  const double dlogrho_dlogh = h * s.rho_dh / (D * s.rho);
+  return dlogrho_dlogh > -0.9 ? 1.0 / (1.0 + dlogrho_dlogh) : 1.0;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Smoothing length: h_i solves  h_i^D * wcount_i(h_i) = eta^D  (a fixed neighbour number,
 // SWIFT's form of SH02 eq. 6). Newton-Raphson inside a bisection bracket, each step clamped to
@@ -133,113 +139,6 @@ inline HStep h_iteration_step(const DensitySums<D>& s, double h, HBracket& brack
   if ((h_new == bracket.left && h == bracket.left) || (h_new == bracket.right && h == bracket.right))
     h_new = std::pow(0.5 * (ipow<D>(bracket.left) + ipow<D>(bracket.right)), 1.0 / D);
   return {h_new, false, false};
-}
-
-// ---------------------------------------------------------------------------------------------
-// Force preparation (in the ghost, SWIFT's hydro_prepare_force).
-
-struct ForceInputs {
-  double pterm;  // f_i P_i / rho_i^2 with the grad-h factor f_i (SH02 eq. 8)
-  double c;      // sound speed
-  double P;      // pressure
-  double visc;   // viscosity coefficient alpha_i B_i (B_i = 1 without the Balsara switch)
-  double f;      // the grad-h factor itself
-};
-
-// Balsara (1995) switch: 1 in compression, ~0 in pure shear.
-inline double balsara_factor(double abs_div, double abs_curl, double c, double h) {
-  return abs_div / (abs_div + abs_curl + 1e-4 * c / h);
-}
-
-template <int D>
-inline ForceInputs prepare_force(const DensitySums<D>& s, double A, double h, double gamma, double alpha,
-                                 bool balsara) {
-  const double rho = s.rho;
-  const double P = pressure_from_entropy(A, rho, gamma);
-  const double c = sound_speed(P, rho, gamma);
-  // Gadget-2's guard (density.c): where the h-derivative term approaches -1 the grad-h factor
-  // would blow up (irregular particle sets, mostly in 1D); fall back to f = 1 there.
-  const double dlogrho_dlogh = h * s.rho_dh / (D * rho);
-  const double f = dlogrho_dlogh > -0.9 ? 1.0 / (1.0 + dlogrho_dlogh) : 1.0;
-  double visc = alpha;
-  if (balsara) {
-    double curl2 = 0;
-    for (double w : s.curl_v) curl2 += w * w;
-    visc *= balsara_factor(std::fabs(s.div_v), std::sqrt(curl2), c, h);
-  }
-  return {f * P / (rho * rho), c, P, visc, f};
-}
-
-// Time-dependent viscosity (Morris & Monaghan 1997, with Rosswog et al. 2000's source):
-// d alpha/dt = -(alpha - alpha_min) / tau + max(-div v, 0) (alpha_max - alpha), tau = h / (l c).
-struct ViscositySwitch {
-  double alpha_min = 0.1, alpha_max = 2.0, decay_length = 0.2;
-};
-
-inline double alpha_rate(double alpha, double div_v, double h, double c, const ViscositySwitch& sw) {
-  return -(alpha - sw.alpha_min) * sw.decay_length * c / h + std::max(-div_v, 0.0) * (sw.alpha_max - alpha);
-}
-
-// ---------------------------------------------------------------------------------------------
-// The pairwise force: pressure with grad-h terms (SH02 eq. 7; S05 eq. 7) plus the
-// signal-velocity artificial viscosity (Monaghan 1997; S05 eqs. 9-10) with the mean of the two
-// viscosity coefficients, the viscous entropy production (S05 eq. 11) and, optionally,
-// artificial conduction of internal energy (Price 2008, eq. 28, with v_sig^u = sqrt(|dP|/rho)).
-
-struct ForceSide {
-  double h_inv, rho, pterm, c, visc;
-  double u = 0, P = 0;  // read only with conduction
-};
-
-struct ForceTerm {
-  double acc;    // a_i -= m_j acc dx,  a_j += m_i acc dx
-  double adot;   // viscous heating:  Adot_i += m_j adot, Adot_j += m_i adot (before end_force)
-  double cond;   // conduction: Adot_i += 2 m_j cond, Adot_j -= 2 m_i cond (end_force halves it)
-  double v_sig;  // signal velocity of the pair
-};
-
-struct ViscosityParams {
-  double beta = 3.0;
-};
-
-template <class K, bool Conduction = false>
-inline ForceTerm force_term(double r, double r_inv, double dvdx, const ForceSide& i, const ForceSide& j,
-                            const ViscosityParams& visc, double conduction_alpha = 0) {
-  constexpr int D = K::dim;
-  const double wi_dr = ipow<D + 1>(i.h_inv) * kernel<K>(r * i.h_inv).dw_du;
-  const double wj_dr = ipow<D + 1>(j.h_inv) * kernel<K>(r * j.h_inv).dw_du;
-
-  const double mu = std::min(dvdx, 0.0) * r_inv;  // <= 0 for approaching particles
-  const double v_sig = i.c + j.c - visc.beta * mu;
-  const double rho_ij = 0.5 * (i.rho + j.rho);
-  const double Pi = -0.25 * v_sig * mu * (i.visc + j.visc) / rho_ij;
-
-  const double visc_term = 0.5 * Pi * (wi_dr + wj_dr) * r_inv;
-  const double sph_term = (i.pterm * wi_dr + j.pterm * wj_dr) * r_inv;
-  double cond = 0;
-  if constexpr (Conduction) {
-    const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
-    cond = conduction_alpha * v_u * (i.u - j.u) / rho_ij * 0.5 * (wi_dr + wj_dr);
-  }
-  return {visc_term + sph_term, visc_term * dvdx, cond, v_sig};
-}
-
-// dA_i/dt = (gamma-1) / (2 rho_i^(gamma-1)) * sum_j m_j Pi_ij v_ij . grad W_bar (S05 eq. 11);
-// conduction's du/dt enters doubled, so the same factor turns it into (gamma-1)/rho^(gamma-1) du/dt.
-inline double end_force_entropy_rate(double adot_sum, double rho, double gamma) {
-  return 0.5 * (gamma - 1.0) * adot_sum / std::pow(rho, gamma - 1.0);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Time step: the signal-velocity Courant condition in SWIFT's form (S05 eq. 16 with H = gamma_K h)
-// and SWIFT's limit on the change of the kernel volume per step, from dh/dt = h div v / D.
-
-template <class K>
-inline double timestep(double h, double v_sig, double div_v, double cfl, double max_volume_change) {
-  const double dt_cfl = 2.0 * kernel_gamma<K> * cfl * h / v_sig;
-  const double dt_volume = div_v != 0 ? std::fabs(std::log(max_volume_change) / div_v)
-                                      : std::numeric_limits<double>::infinity();
-  return std::min(dt_cfl, dt_volume);
 }
 
 }  // namespace sphtask::physics

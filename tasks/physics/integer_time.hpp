@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace sphtask::tasks {
+namespace sphtask::physics {
 
 inline constexpr int max_bin = 62;  // 2^62 ticks still fit a signed 64-bit tick count
 
@@ -28,4 +28,4 @@ inline int aligned_bin_limit(std::int64_t ti) {
 // estimate of the first Courant step (steps from 2^-32 to 2^30 times that estimate fit the line).
 inline double tick_for(double dt_estimate) { return std::ldexp(1.0, std::ilogb(dt_estimate) - 32); }
 
-}  // namespace sphtask::tasks
+}  // namespace sphtask::physics

@@ -1,0 +1,202 @@
+#include "tasks/graph/task_graph.hpp"
+
+#include <tbb/flow_graph.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "tasks/graph/tsan_annotations.hpp"
+
+namespace sphtask::tasks {
+
+namespace {
+using Msg = tbb::flow::continue_msg;
+using Node = tbb::flow::continue_node<Msg>;
+using Slot = std::size_t;
+
+// Orders every graph construction before any node body for TSan (a fixed address, because the
+// body's own captures are what the construction wrote).
+char graph_built = 0;
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// What a later phase waits for: per block, the nodes to wait for (a single node's are the fan-out
+// nodes of the block's group).
+using Frontier = std::vector<std::vector<Slot>>;
+}  // namespace
+
+struct TaskGraph::Impl {
+  tbb::flow::graph graph;
+  std::deque<Node> nodes;  // a deque: node addresses must not move once edges exist
+  bool recording = false;
+  std::vector<std::vector<Slot>> successors;  // of each node, by slot
+  // Addresses that carry the graph's edges to ThreadSanitizer (tsan_annotations.hpp): one per
+  // node, and one for "the fire is over".
+  std::vector<char> sync;
+  char done = 0;
+};
+
+TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
+  const auto t_start = std::chrono::steady_clock::now();
+  Impl* impl = impl_.get();
+  const int nb = decl.num_blocks;
+  for (const Phase& p : decl.phases) {
+    kinds_.push_back(p.kind);
+    shapes_.push_back(p.shape);
+  }
+  const int fan = static_cast<int>(kinds_.size());
+  kinds_.emplace_back("fan");
+  shapes_.push_back(PhaseShape::single);
+  // The declaration (and so every body) lives as long as the graph.
+  auto phases = std::make_shared<std::vector<Phase>>(std::move(decl.phases));
+  std::vector<NodeTiming>* timings = &timings_;
+
+  // Nodes are named by their slot: the index of their timing and of their TSan sync address.
+  auto add = [&](int kind, int index, std::function<void()> work) -> Slot {
+    const Slot slot = nodes_.size();
+    nodes_.push_back({kind, index});
+    timings_.emplace_back();
+    impl->successors.emplace_back();
+    impl->nodes.emplace_back(impl->graph, [impl, timings, slot, work = std::move(work)](const Msg&) {
+      happens_after(&graph_built);
+      happens_after(&impl->sync[slot]);
+      if (!impl->recording) {
+        work();
+      } else {
+        const std::int64_t t0 = now_ns();
+        work();
+        NodeTiming& r = (*timings)[slot];
+        r.t0 = t0;
+        r.t1 = now_ns();
+        r.thread = tbb::this_task_arena::current_thread_index();
+      }
+      for (Slot next : impl->successors[slot]) happens_before(&impl->sync[next]);
+      happens_before(&impl->done);
+    });
+    return slot;
+  };
+  auto edge = [&](Slot from, Slot to) {
+    tbb::flow::make_edge(impl->nodes[from], impl->nodes[to]);
+    impl->successors[from].push_back(to);
+    ++edges_;
+  };
+  auto body_of = [&](int phase, int index) -> std::function<void()> {
+    return [phases, phase, index] { (*phases)[phase].body(index); };
+  };
+
+  // Fan-out and fan-in through groups of ~sqrt(nb) blocks, so no single node has thousands of
+  // successors or predecessors.
+  const int group = std::max(1, static_cast<int>(std::ceil(std::sqrt(nb))));
+  auto fan_out = [&](Slot single) {
+    Frontier f(nb);
+    for (int g0 = 0; g0 < nb; g0 += group) {
+      const Slot out = add(fan, -1, [] {});
+      edge(single, out);
+      for (int b = g0; b < std::min(nb, g0 + group); ++b) f[b] = {out};
+    }
+    return f;
+  };
+  auto fan_in = [&](const Frontier& f, Slot single) {
+    for (int g0 = 0; g0 < nb; g0 += group) {
+      std::vector<Slot> from;
+      for (int b = g0; b < std::min(nb, g0 + group); ++b) from.insert(from.end(), f[b].begin(), f[b].end());
+      std::sort(from.begin(), from.end());
+      from.erase(std::unique(from.begin(), from.end()), from.end());
+      const Slot in = add(fan, -1, [] {});
+      for (Slot s : from) edge(s, in);
+      edge(in, single);
+    }
+  };
+
+  // What each declared phase left for the phases after it: its single node, or its frontier.
+  struct Done {
+    std::string kind;
+    bool single;
+    Slot node;
+    Frontier frontier;  // of a single node: built on first use
+  };
+  std::vector<Done> done;
+  done.push_back({"start", true, add(fan, -1, [] {}), {}});
+  auto frontier_of = [&](Done& d) -> const Frontier& {
+    if (d.single && d.frontier.empty()) d.frontier = fan_out(d.node);
+    return d.frontier;
+  };
+  auto waits_for = [&](const Phase& p) {
+    std::vector<Done*> out;
+    if (p.after.empty()) out.push_back(&done.back());
+    for (const std::string& name : p.after) {
+      const auto it = std::find_if(done.begin(), done.end(), [&](const Done& d) { return d.kind == name; });
+      if (it == done.end())
+        throw std::invalid_argument("task graph: phase '" + p.kind + "' waits for '" + name +
+                                    "', which is not declared before it");
+      out.push_back(&*it);
+    }
+    return out;
+  };
+
+  for (int ph = 0; ph < static_cast<int>(phases->size()); ++ph) {
+    const Phase& p = (*phases)[ph];
+    const std::vector<Done*> before = waits_for(p);
+    if (p.shape == PhaseShape::single) {
+      const Slot node = add(ph, -1, body_of(ph, -1));
+      for (Done* d : before) d->single ? edge(d->node, node) : fan_in(d->frontier, node);
+      done.push_back({p.kind, true, node, {}});
+      continue;
+    }
+    // b's predecessors: the union over the phases waited for.
+    Frontier preds(nb);
+    for (Done* d : before) {
+      const Frontier& f = frontier_of(*d);
+      for (int b = 0; b < nb; ++b) preds[b].insert(preds[b].end(), f[b].begin(), f[b].end());
+    }
+    Frontier mine(nb);
+    if (p.shape == PhaseShape::per_block) {
+      for (int b = 0; b < nb; ++b) {
+        const Slot node = add(ph, b, body_of(ph, b));
+        for (Slot s : preds[b]) edge(s, node);
+        mine[b] = {node};
+      }
+    } else {
+      // Each pair task waits for the last node on every block it touches, then becomes it.
+      Frontier& last = preds;
+      for (int t = 0; t < static_cast<int>(decl.pair_task_blocks.size()); ++t) {
+        const Slot node = add(ph, t, body_of(ph, t));
+        std::vector<Slot> from;
+        for (int b : decl.pair_task_blocks[t]) {
+          from.insert(from.end(), last[b].begin(), last[b].end());
+          last[b] = {node};
+        }
+        std::sort(from.begin(), from.end());
+        from.erase(std::unique(from.begin(), from.end()), from.end());
+        for (Slot s : from) edge(s, node);
+      }
+      mine = std::move(last);
+    }
+    done.push_back({p.kind, false, 0, std::move(mine)});
+  }
+
+  impl->sync.assign(impl->nodes.size(), 0);
+  happens_before(&graph_built);
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+}
+
+TaskGraph::~TaskGraph() = default;
+
+const std::vector<std::vector<std::size_t>>& TaskGraph::successors() const { return impl_->successors; }
+
+void TaskGraph::fire(bool record_timeline) {
+  impl_->recording = record_timeline;
+  happens_before(&impl_->sync.front());  // what the host wrote before the fire
+  impl_->nodes.front().try_put(Msg{});
+  impl_->graph.wait_for_all();
+  happens_after(&impl_->done);
+}
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,136 @@
+#pragma once
+// The one neighbour loop. Every interaction (the density sums, a scheme's force, the ghost's
+// gather of a single particle) is this skeleton with an interaction plugged in; the interactions
+// hold no loops, and every formula they evaluate is a pure function (physics/, schemes/*/).
+//
+// Accumulation order is fixed: particle i's sums are loaded, extended in j order and stored, so a
+// symmetric loop gives the same bits as the two one-sided loops it replaces (tested), and a task
+// gives the same bits whichever thread runs it.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tasks/cells/cell_bounds.hpp"
+#include "tasks/cells/cell_grid.hpp"
+
+namespace sphtask::tasks {
+
+struct Range {
+  std::uint32_t begin, end;
+};
+
+// r^-1 with r = 0 (two particles at one point) mapped to 0: the kernel gradient vanishes there.
+inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
+
+// An interaction I provides:
+//   dim, symmetric        both particles of a pair are updated (each unordered pair evaluated once)
+//   j_support             a pair is within reach if r < H_i or r < H_j (else r < H_i only)
+//   support2              (H / h)^2 of the kernel
+//   x[d][i], h[i]         positions and smoothing lengths
+//   active(i)             whether i's sums are updated in this fire (individual time steps)
+//   begin(i, xi) -> Acc   i's accumulators (loaded), xi = x_i - shift
+//   pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j)   one pair within reach
+//   end(i, acc)           stores i's accumulators
+//
+// pair_loop visits (i in ci, j in cj) with x_j + shift. With same_cell (ci == cj, zero shift) each
+// pair is visited once when symmetric and i never meets itself. With far, the bounds of cj,
+// particles i out of reach of all of cj are skipped.
+template <class I>
+void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
+               const Bounds<I::dim>* far = nullptr) {
+  constexpr int D = I::dim;
+  constexpr double g2 = I::support2;
+  for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
+    std::array<double, D> xi;
+    for (int d = 0; d < D; ++d) xi[d] = it.x[d][i] - shift[d];
+    const double Hi2 = g2 * it.h[i] * it.h[i];
+    if (far && gap2<D>(xi, *far) >= std::max(Hi2, I::j_support ? far->support * far->support : 0.0)) continue;
+    const bool active_i = it.active(i);
+    if (!I::symmetric && !active_i) continue;
+    auto acc = it.begin(i, xi);
+    const std::uint32_t j0 = (same_cell && I::symmetric) ? i + 1 : cj.begin;
+    for (std::uint32_t j = j0; j < cj.end; ++j) {
+      if (same_cell && j == i) continue;
+      const bool active_j = it.active(j);
+      if (!active_i && !active_j) continue;
+      std::array<double, D> dx;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - it.x[d][j];
+        r2 += dx[d] * dx[d];
+      }
+      // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
+      const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
+      if (r2 >= Hi2 && (!I::j_support || r2 >= Hj2)) continue;
+      it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j);
+    }
+    if (active_i) it.end(i, acc);
+  }
+}
+
+// A sub-cell seen from a particle: its range, its bounds and the shift of its periodic image.
+template <int D> struct NeighbourRange {
+  Range range;
+  std::array<double, D> shift;
+  const Bounds<D>* bounds;
+};
+
+// The sub-cells of the 3^D cells around cell c (the ghost's gather reach), non-empty ones only,
+// in stencil order.
+template <int D>
+void stencil_subcells(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, int c,
+                      std::vector<NeighbourRange<D>>& out) {
+  out.clear();
+  for (const auto& [cn, shift] : grid.stencil(c))
+    for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
+      if (grid.subcell_begin(cn, sub) < grid.subcell_end(cn, sub))
+        out.push_back({Range{grid.subcell_begin(cn, sub), grid.subcell_end(cn, sub)}, shift,
+                       &bounds[cn * CellGrid<D>::subcells + sub]});
+}
+
+// One particle against a list of sub-cells with a one-sided interaction (the ghost's gather).
+template <class I> void gather_loop(const I& it, std::uint32_t i, const std::vector<NeighbourRange<I::dim>>& ranges) {
+  static_assert(!I::symmetric, "a gather updates one particle");
+  for (const NeighbourRange<I::dim>& nb : ranges)
+    pair_loop(it, Range{i, i + 1}, nb.range, nb.shift, nb.shift == std::array<double, I::dim>{}, nb.bounds);
+}
+
+// A cell pair as a task body runs it: sub-cell by sub-cell, skipping sub-cell pairs whose boxes
+// are farther apart than the larger of their kernel supports. With time bins only sub-cell pairs
+// holding an active particle are run.
+template <int D, class F>
+void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const CellPair<D>& cp,
+                           bool bins, F&& f) {
+  constexpr int S = CellGrid<D>::subcells;
+  const bool self = cp.is_self();
+  for (int a = 0; a < S; ++a) {
+    const Range ra{grid.subcell_begin(cp.ci, a), grid.subcell_end(cp.ci, a)};
+    if (ra.begin == ra.end) continue;
+    const Bounds<D>& ba = bounds[cp.ci * S + a];
+    if (self && (!bins || ba.active > 0)) f(ra, ra, true, nullptr);
+    for (int b = self ? a + 1 : 0; b < S; ++b) {
+      const Range rb{grid.subcell_begin(cp.cj, b), grid.subcell_end(cp.cj, b)};
+      if (rb.begin == rb.end) continue;
+      const Bounds<D>& bb = bounds[cp.cj * S + b];
+      if (bins && ba.active == 0 && bb.active == 0) continue;
+      const double reach = std::max(ba.support, bb.support);
+      if (gap2<D>(ba, bb, cp.shift) >= reach * reach) continue;
+      f(ra, rb, false, &bb);
+    }
+  }
+}
+
+// Every cell pair of a pair task through a symmetric interaction.
+template <class I>
+void pair_task_loop(const I& it, const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds,
+                    const PairTask<I::dim>& task, bool bins) {
+  constexpr int D = I::dim;
+  static_assert(I::symmetric, "a pair task updates both cells of each pair once");
+  for (const CellPair<D>& cp : task.pairs)
+    for_each_subcell_pair<D>(grid, bounds, cp, bins, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+      pair_loop(it, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
+    });
+}
+
+}  // namespace sphtask::tasks

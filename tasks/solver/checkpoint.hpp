@@ -1,0 +1,114 @@
+#pragma once
+// A solver's state as a checkpoint (named byte strings) and back, bit for bit: every particle
+// field by name, the time bins, the cell grid and its particle ranges, the blocks' slots. Like
+// SWIFT's restart files it carries a format version and a signature of the scheme, the kernel
+// and every parameter the state depends on; a checkpoint of another format or signature is
+// refused with a message that names the difference.
+#include <fmt/format.h>
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "tasks/solver/grid_policy.hpp"
+#include "tasks/solver/solver_state.hpp"
+
+namespace sphtask::tasks {
+
+inline constexpr std::uint32_t checkpoint_format = 2;
+
+// The solver's scalar state, saved byte for byte.
+struct SavedSolver {
+  TimeBins clock;
+  double h_cell_limit;
+  int graph_builds;
+  // the cell grid
+  std::array<double, 3> region_lo, region_size;
+  bool periodic;
+  double cell_width;
+  int block_particles;
+  std::uint64_t particles;
+};
+static_assert(std::is_trivially_copyable_v<SavedSolver>, "saved byte for byte");
+
+template <class T> std::vector<std::byte> bytes_of(const T* data, std::size_t n) {
+  const auto* b = reinterpret_cast<const std::byte*>(data);
+  return {b, b + n * sizeof(T)};
+}
+
+template <class T> void restore_from(std::vector<T>& out, const Checkpoint& s, const std::string& name) {
+  const auto it = s.find(name);
+  if (it == s.end() || it->second.size() % sizeof(T) != 0)
+    throw std::invalid_argument("checkpoint: missing or malformed " + name);
+  out.resize(it->second.size() / sizeof(T));
+  if (!out.empty()) std::memcpy(out.data(), it->second.data(), it->second.size());  // empty: data() may be null
+}
+
+// "key=value" lines: the scheme, the kernel and dimension, the parameters, and the byte layout of
+// what is saved byte for byte.
+std::string checkpoint_signature(const HydroParams& params);
+
+// Throws std::invalid_argument unless the checkpoint has this build's format and the signature
+// of these parameters.
+void check_checkpoint_header(const Checkpoint& s, const HydroParams& params);
+
+template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
+  Checkpoint out;
+  const std::string signature = checkpoint_signature(st.prm);
+  out["solver/format"] = bytes_of(&checkpoint_format, 1);
+  out["solver/signature"] = bytes_of(signature.data(), signature.size());
+  st.p.for_each_field([&](const FieldInfo& info, std::span<const Column* const> cols) {
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      out[fmt::format("particles/{}/{}", info.name, k)] = bytes_of(cols[k]->data(), cols[k]->size());
+  });
+  st.p.for_each_integer_field([&](std::string_view name, const auto& col) {
+    out[fmt::format("particles/{}", name)] = bytes_of(col.data(), col.size());
+  });
+  const GridRegion& r = st.grid->region();
+  const SavedSolver saved{st.clock,  st.h_cell_limit, st.graph_builds,         r.lo, r.size, r.periodic,
+                          st.grid->requested_width(), st.grid->particles_per_block(), st.grid->particle_count()};
+  out["solver/state"] = bytes_of(&saved, 1);
+  out["solver/cell_ranges"] = bytes_of(st.grid->ranges().data(), st.grid->ranges().size());
+  out["solver/blocks"] = bytes_of(st.slots.data(), st.slots.size());
+  out["solver/blocks_active"] = bytes_of(st.active_before.data(), st.active_before.size());
+  return out;
+}
+
+// Restores into a solver state of the saved size, made from parameters that passed
+// check_checkpoint_header(); the caller builds the graph.
+template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint& s) {
+  constexpr int D = SolverState<S>::D;
+  const std::size_t n = st.p.size();
+  st.p.for_each_field([&](const FieldInfo& info, std::span<Column* const> cols) {
+    for (std::size_t k = 0; k < cols.size(); ++k) restore_from(*cols[k], s, fmt::format("particles/{}/{}", info.name, k));
+  });
+  st.p.for_each_integer_field([&](std::string_view name, auto& col) {
+    restore_from(col, s, fmt::format("particles/{}", name));
+  });
+  std::vector<SavedSolver> saved;
+  restore_from(saved, s, "solver/state");
+  if (saved.size() != 1 || st.p.size() != n || saved[0].particles != st.p.size())
+    throw std::invalid_argument("checkpoint: the saved particles do not match its solver state");
+  const SavedSolver& t = saved[0];
+  st.clock = t.clock;
+  st.h_cell_limit = t.h_cell_limit;
+  st.graph_builds = t.graph_builds - 1;  // the caller's build of the graph counts again
+  st.grid = std::make_unique<CellGrid<D>>(GridRegion{t.region_lo, t.region_size, t.periodic}, t.cell_width,
+                                          t.particles, t.block_particles);
+  std::vector<std::uint32_t> ranges;
+  restore_from(ranges, s, "solver/cell_ranges");
+  st.grid->restore_ranges(std::move(ranges));
+  restore_from(st.slots, s, "solver/blocks");
+  restore_from(st.active_before, s, "solver/blocks_active");
+  if (st.slots.size() != static_cast<std::size_t>(st.grid->num_blocks()) || st.active_before.size() != st.slots.size())
+    throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
+  st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
+  st.neighbours.clear();
+  for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
+}
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,106 @@
+#pragma once
+// When particles are re-sorted into their cells and when the cells (and so the graph) change:
+// SWIFT's criterion, that the largest kernel support plus twice the distance any particle may
+// have drifted since the last sort must fit a cell, with room for h to grow 10% in a step.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "tasks/solver/diagnostics.hpp"
+#include "tasks/solver/integrator_nodes.hpp"
+#include "tasks/solver/solver_state.hpp"
+
+namespace sphtask::tasks {
+
+// What the blocks' slots say about the coming step of length dt.
+struct Motion {
+  double drifted = 0;     // the most any particle moved since the last sort
+  double this_drift = 0;  // the most any particle can move in this step
+  double support = 0;     // the largest kernel support
+};
+
+template <class S> Motion motion(const SolverState<S>& st, double dt) {
+  double drifted = 0, h_max = 0, v_max = 0, a_max = 0;
+  for (const BlockSlot& s : st.slots) {
+    drifted = std::max(drifted, s.drift_since_sort);
+    h_max = std::max(h_max, s.h_max);
+    v_max = std::max(v_max, s.v_max);
+    a_max = std::max(a_max, s.a_max);
+  }
+  return {drifted, (v_max + 0.5 * a_max * dt) * dt, physics::kernel_gamma<typename S::Kernel> * h_max};
+}
+
+// Room for h to grow 10% in the ghost before the cells would be too small.
+template <class S> bool fits(const SolverState<S>& st, double support, double moved) {
+  return 1.1 * support + 2 * moved <= st.grid->min_cell_width();
+}
+
+// Whether cells of half the width (or less) would do: then the grid is rebuilt finer.
+template <class S> bool cells_could_halve(const SolverState<S>& st, double support, double moved) {
+  const double w = st.prm.cell_margin * support + 2 * moved;
+  for (int d = 0; d < SolverState<S>::D; ++d)
+    if (std::floor(st.grid->region().size[d] / w) < 2 * st.grid->cells_per_dim()[d]) return false;
+  return true;
+}
+
+// Periodic: the box. Open: the particles' bounding box with a margin for them to move into.
+template <class S> GridRegion grid_region(const SolverState<S>& st, double min_width) {
+  if (st.prm.periodic) return {{}, st.prm.box, true};
+  GridRegion r{{}, {}, false};
+  for (int d = 0; d < SolverState<S>::D; ++d) {
+    const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
+    const double margin = std::max(0.05 * (*hi - *lo), min_width);
+    r.lo[d] = *lo - margin;
+    r.size[d] = *hi - *lo + 2 * margin;
+  }
+  return r;
+}
+
+// Open boundaries: particles that left the grid's region sort into its edge cells, which is
+// correct but slow; re-grid when that happens.
+template <class S> bool inside_region(const SolverState<S>& st) {
+  if (st.prm.periodic) return true;
+  const GridRegion& r = st.grid->region();
+  for (int d = 0; d < SolverState<S>::D; ++d) {
+    const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
+    if (*lo < r.lo[d] || *hi > r.lo[d] + r.size[d]) return false;
+  }
+  return true;
+}
+
+// After a sort particles are in other blocks: the blocks' time-step summaries are redone.
+template <class S> void sort_particles(SolverState<S>& st) {
+  st.grid->sort(st.p);
+  st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
+  for (int b = 0; b < st.grid->num_blocks(); ++b) {
+    BlockSlot& s = st.slots[b];
+    const Range r = st.block_range(b);
+    s.drift_since_sort = 0;
+    s.predicted_to = st.clock.time;
+    summarise_bins(s, st.p, r.begin, r.end);
+    s.h_max = s.v_max = s.a_max = 0;
+    raise_motion_bounds(st, s, r);
+  }
+}
+
+// New cells at least min_width wide, their blocks, and the particles sorted into them (the
+// caller builds the graph for them).
+template <class S> void regrid(SolverState<S>& st, double min_width) {
+  constexpr int D = SolverState<S>::D;
+  try {
+    st.grid = std::make_unique<CellGrid<D>>(grid_region(st, min_width), min_width, st.p.size(), st.prm.block_particles);
+  } catch (const std::invalid_argument& e) {
+    const auto widest = std::max_element(st.p.h.begin(), st.p.h.end()) - st.p.h.begin();
+    throw PhysicsError(fmt::format("step {}: {}: {} has the largest smoothing length", st.ctx.step, e.what(),
+                                   describe_particle(st, widest)));
+  }
+  st.slots.assign(st.grid->num_blocks(), BlockSlot{});
+  st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
+  st.neighbours.clear();
+  for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
+  sort_particles(st);
+}
+
+}  // namespace sphtask::tasks

@@ -1,0 +1,262 @@
+#pragma once
+// The solver for one scheme S = Scheme<K>: it declares the step's phases, builds the graph from
+// them, fires it once per step, and between fires moves the time bins on, re-sorts or re-grids
+// (grid_policy.hpp) and reports (diagnostics.hpp). The node bodies are integrator_nodes.hpp,
+// ghost.hpp, the density interaction and the scheme's loops.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "tasks/graph/task_graph.hpp"
+#include "tasks/loops/density_interaction.hpp"
+#include "tasks/physics/integer_time.hpp"
+#include "tasks/solver/checkpoint.hpp"
+#include "tasks/solver/diagnostics.hpp"
+#include "tasks/solver/ghost.hpp"
+#include "tasks/solver/grid_policy.hpp"
+#include "tasks/solver/integrator_nodes.hpp"
+#include "tasks/solver/outputs.hpp"
+#include "tasks/solver/solver_state.hpp"
+
+namespace sphtask::tasks {
+
+template <class S> class Solver final : public HydroSolver {
+  using K = typename S::Kernel;
+  static constexpr int D = K::dim;
+  static constexpr double gamma_K = physics::kernel_gamma<K>;
+
+ public:
+  using Store = typename S::Store;
+
+  Solver(Store particles, const HydroParams& params) : st_(std::move(particles), params) {
+    st_.ctx.bins = !params.global_time_step;
+    st_.clock.t0 = st_.clock.time = params.time_begin;
+  }
+
+  // The initial state's thermal variable, the fields not given, and the tick (make_solver()).
+  void take_initial(Column thermal, bool entropy_given) {
+    st_.scheme.take_initial(std::move(thermal), entropy_given);
+    st_.p.allocate_missing(st_.p.size());
+    st_.clock.tick = physics::tick_for(first_step_estimate());
+  }
+
+  // A checkpoint's state (restore_hydro_solver()).
+  void restore(const Checkpoint& state) {
+    restore_checkpoint(st_, state);
+    build_graph();
+  }
+
+  StepReport initialise() override {
+    StepContext& ctx = st_.ctx;
+    double h_max = *std::max_element(st_.p.h.begin(), st_.p.h.end());
+    for (int attempt = 0;; ++attempt) {
+      regrid(gamma_K * h_max * st_.prm.cell_margin);
+      st_.clock.plan_to(ctx, st_.clock.time, /*sync=*/true);
+      plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
+      ctx.first_pass = true;
+      st_.h_cell_limit = ctx.h_cell_limit = st_.grid->min_cell_width() / gamma_K;
+      graph_->fire(false);
+      if (report().h_capped == 0) {
+        st_.scheme.end_first_pass();
+        ctx.first_pass = false;
+        end_fire();
+        return report();
+      }
+      // Some h wanted more than the cells allow: start again with wider cells (the thermal
+      // state is still the IC's).
+      if (attempt == 8) fail_capped(st_);
+      h_max = 0;
+      for (const BlockSlot& s : st_.slots) h_max = std::max(h_max, s.h_max);
+      h_max *= 2;
+    }
+  }
+
+  void prepare() override {
+    regrid(gamma_K * *std::max_element(st_.p.h.begin(), st_.p.h.end()) * st_.prm.cell_margin);
+  }
+
+  StepReport step(double t_limit, std::int64_t step, bool record) override {
+    StepContext& ctx = st_.ctx;
+    ctx.step = step;
+    st_.clock.plan(ctx, t_limit);
+    const Motion m = motion(st_, ctx.dt);
+    double drifted = m.drifted;
+    bool sorted = false;
+    if (!fits(st_, m.support, m.drifted + m.this_drift)) {
+      sorted = true;
+      // Particles change blocks: bring every block's predictions to now.
+      for (int b = 0; b < st_.grid->num_blocks(); ++b) predict(st_, b, st_.clock.time, st_.h_cell_limit);
+      if (!fits(st_, m.support, m.this_drift) || cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_))
+        regrid(st_.prm.cell_margin * m.support + 2 * m.this_drift);
+      else
+        sort_particles(st_);
+      drifted = 0;
+    }
+    plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
+    st_.h_cell_limit = ctx.h_cell_limit = (st_.grid->min_cell_width() - 2 * (drifted + m.this_drift)) / gamma_K;
+    graph_->fire(record);
+    // Particles capped at the cell limit keep fewer neighbours than the target for this one step
+    // (reported); their h now fills the cells, so the next step re-grids.
+    report();
+    end_fire();
+    StepReport rep = report();
+    rep.dt = ctx.dt;
+    rep.sorted = sorted;
+    return rep;
+  }
+
+  Checkpoint save() const override { return save_checkpoint(st_); }
+
+  std::size_t size() const override { return st_.p.size(); }
+  std::span<const std::int64_t> ids() const override { return st_.p.id; }
+  std::vector<std::string> field_names() const override { return tasks::field_names(st_); }
+  FieldColumns field(std::string_view name) const override { return tasks::field(st_, name, derived_); }
+  std::vector<OutputField> snapshot_fields() const override { return tasks::snapshot_fields(st_); }
+  std::vector<SchemeAttribute> describe() const override { return tasks::describe(st_); }
+  std::size_t particle_bytes() const override { return st_.p.bytes(); }
+
+  GridInfo grid_info() const override {
+    GridInfo g;
+    for (int d = 0; d < D; ++d) {
+      g.cells[d] = st_.grid->cells_per_dim()[d];
+      g.blocks[d] = st_.grid->blocks_per_dim()[d];
+    }
+    g.cell_width = st_.grid->min_cell_width();
+    g.pair_tasks = st_.grid->pair_tasks().size();
+    g.graph_builds = st_.graph_builds;
+    return g;
+  }
+  const TaskGraph& graph() const override { return *graph_; }
+  std::vector<std::size_t> node_particles() const override {
+    std::vector<std::size_t> out;
+    for (const GraphNode& n : graph_->nodes()) {
+      std::size_t count = 0;
+      if (n.index >= 0 && graph_->shapes()[n.kind] == PhaseShape::pairs) {
+        for (int b : st_.grid->pair_tasks()[n.index].touched) count += st_.grid->block_end(b) - st_.grid->block_begin(b);
+      } else if (n.index >= 0) {
+        count = st_.grid->block_end(n.index) - st_.grid->block_begin(n.index);
+      }
+      out.push_back(count);
+    }
+    return out;
+  }
+
+ private:
+  void regrid(double min_width) {
+    tasks::regrid(st_, min_width);
+    build_graph();
+  }
+
+  // One step as data: the integrator's phases around the scheme's loops.
+  void build_graph() {
+    using enum PhaseShape;
+    GraphDeclaration decl;
+    decl.num_blocks = st_.grid->num_blocks();
+    for (const PairTask<D>& t : st_.grid->pair_tasks()) decl.pair_task_blocks.push_back(t.touched);
+    decl.phases.push_back({"kick1", per_block, [this](int b) { kick1(st_, b); }, {}});
+    decl.phases.push_back({"drift", per_block, [this](int b) { drift(st_, b); }, {}});
+    for (int k = 0; k < static_cast<int>(S::loops.size()); ++k) {
+      const SchemeLoop& loop = S::loops[k];
+      std::function<void(int)> body;
+      if (loop.body == SchemeLoop::Body::density)
+        body = [this](int t) { density(t); };
+      else if (loop.body == SchemeLoop::Body::ghost)
+        body = [this](int b) { ghost(b); };
+      else if (loop.shape == pairs)
+        body = [this, k](int t) {
+          if (task_active(t))
+            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.ctx.bins, st_.limiter());
+        };
+      else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
+        body = [this, k](int b) {
+          if (st_.ctx.block_active[b]) st_.scheme.run_block(k, st_.block_range(b));
+        };
+      decl.phases.push_back({std::string(loop.name), loop.shape, std::move(body), {}});
+    }
+    decl.phases.push_back({"kick2", per_block, [this](int b) { kick2(st_, b); }, {}});
+    decl.phases.push_back({"timestep", per_block, [this](int b) { timestep(st_, b); }, {}});
+    decl.phases.push_back({"collect", single, [this](int) { st_.clock.collect(st_.ctx, st_.slots); }, {}});
+    graph_ = std::make_unique<TaskGraph>(std::move(decl));
+    ++st_.graph_builds;
+  }
+
+  bool task_active(int t) const {
+    for (int b : st_.grid->pair_tasks()[t].touched)
+      if (st_.ctx.block_active[b]) return true;
+    return false;
+  }
+
+  void density(int t) {
+    if (!task_active(t)) return;
+    const PairTask<D>& task = st_.grid->pair_tasks()[t];
+    auto run = [&]<bool Curl, bool Bins>() {
+      pair_task_loop(DensityInteraction<K, true, Curl, Bins>(st_.p), *st_.grid, st_.bounds, task, Bins);
+    };
+    const bool curl = st_.scheme.needs_curl();
+    if (st_.ctx.bins) curl ? run.template operator()<true, true>() : run.template operator()<false, true>();
+    else curl ? run.template operator()<true, false>() : run.template operator()<false, false>();
+  }
+
+  void ghost(int b) {
+    if (!st_.ctx.block_active[b]) return;
+    st_.slots[b].ghost = st_.scheme.needs_curl() ? ghost_block<true>(st_, b) : ghost_block<false>(st_, b);
+  }
+
+  // After a fire: the time bins move on.
+  void end_fire() {
+    st_.clock.advance(st_.ctx);
+    st_.active_before = st_.ctx.block_active;
+  }
+
+  // An estimate of the first Courant step from the initial conditions, to place the tick.
+  double first_step_estimate() const {
+    double dt = std::numeric_limits<double>::infinity();
+    const double g = st_.prm.gamma;
+    for (std::size_t i = 0; i < st_.p.size(); ++i) {
+      const double c = std::sqrt(g * (g - 1) * st_.scheme.initial_internal_energy(i));
+      double v = 0;
+      for (int d = 0; d < D; ++d) v += st_.p.v[d][i] * st_.p.v[d][i];
+      dt = std::min(dt, gamma_K * st_.prm.cfl * st_.p.h[i] / (c + std::sqrt(v) + 1e-300));
+    }
+    return std::isfinite(dt) ? dt : 1.0;
+  }
+
+  // The fire's outcome; stops the run (PhysicsError) on the first problem any block reported.
+  StepReport report() const {
+    const StepContext& ctx = st_.ctx;
+    StepReport rep;
+    rep.min_bin = physics::max_bin;
+    for (int b = 0; b < static_cast<int>(st_.slots.size()); ++b) {
+      const BlockSlot& s = st_.slots[b];
+      if (!ctx.block_active[b]) continue;
+      if (s.ghost.failed >= 0) fail_ghost(st_, s.ghost);
+      if (s.bad >= 0) {
+        const char* what = bad_value(st_, static_cast<std::uint32_t>(s.bad));
+        fail_value(st_, s.bad, what ? what : "a value");
+      }
+      if (s.slow >= 0) fail_slow(st_, s.slow, s.slow_dt);
+      rep.ghost_iterations = std::max(rep.ghost_iterations, s.ghost.max_iterations);
+      rep.ghost_recomputed += s.ghost.recomputed;
+      rep.h_capped += s.ghost.capped;
+      rep.updated += s.active;
+    }
+    for (const BlockSlot& s : st_.slots) {
+      rep.min_bin = std::min(rep.min_bin, ctx.bins ? s.min_bin : st_.clock.global_bin);
+      rep.max_bin = std::max(rep.max_bin, ctx.bins ? s.max_bin : st_.clock.global_bin);
+    }
+    rep.time = st_.clock.time;
+    rep.synchronised = ctx.sync;
+    rep.dt_next = st_.clock.next_end() - st_.clock.time;
+    return rep;
+  }
+
+  SolverState<S> st_;
+  std::unique_ptr<TaskGraph> graph_;
+  mutable std::map<std::string, Column, std::less<>> derived_;  // storage behind field() of derived fields
+};
+
+}  // namespace sphtask::tasks

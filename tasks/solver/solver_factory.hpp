@@ -1,0 +1,80 @@
+#pragma once
+// A scheme's entry in the registry: its name and how to make or restore its solver, for every
+// kernel and dimension (the template parameters are chosen here, once, from the parameters).
+// Each scheme's register.cpp instantiates it, so every scheme compiles in a unit of its own.
+#include <fmt/format.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "tasks/physics/kernel.hpp"
+#include "tasks/schemes/registry.hpp"
+#include "tasks/solver/checkpoint.hpp"
+#include "tasks/solver/hydro_solver.hpp"
+#include "tasks/solver/solver.hpp"
+
+namespace sphtask::tasks {
+
+// make.template operator()<K>() for the kernel and dimension of the parameters.
+template <class Make> std::unique_ptr<HydroSolver> with_kernel(const HydroParams& params, Make&& make) {
+  using physics::CubicSpline, physics::QuinticSpline, physics::WendlandC2;
+  const int d = params.dimension;
+  if (d < 1 || d > 3) throw std::invalid_argument(fmt::format("dimension {} is not 1, 2 or 3", d));
+  switch (params.kernel) {
+    case KernelType::cubic_spline:
+      return d == 1 ? make.template operator()<CubicSpline<1>>()
+             : d == 2 ? make.template operator()<CubicSpline<2>>()
+                      : make.template operator()<CubicSpline<3>>();
+    case KernelType::quintic_spline:
+      return d == 1 ? make.template operator()<QuinticSpline<1>>()
+             : d == 2 ? make.template operator()<QuinticSpline<2>>()
+                      : make.template operator()<QuinticSpline<3>>();
+    case KernelType::wendland_c2:
+      if (d == 1) throw std::invalid_argument("the Wendland C2 kernel is available in 2D and 3D only");
+      return d == 2 ? make.template operator()<WendlandC2<2>>() : make.template operator()<WendlandC2<3>>();
+  }
+  throw std::invalid_argument("unknown kernel");
+}
+
+template <template <class> class Scheme>
+std::unique_ptr<HydroSolver> make_solver(InitialParticles ip, const HydroParams& params) {
+  return with_kernel(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
+    Scheme<K>::check(params);
+    // The initial arrays move in; only the other fields are allocated (no second copy).
+    typename Scheme<K>::Store p;
+    for (int d = 0; d < 3; ++d) {
+      p.x[d] = std::move(ip.x[d]);
+      p.v[d] = std::move(ip.v[d]);
+      p.v_pred[d] = p.v[d];
+    }
+    p.m = std::move(ip.m);
+    p.h = std::move(ip.h);
+    p.id = std::move(ip.id);
+    auto solver = std::make_unique<Solver<Scheme<K>>>(std::move(p), params);
+    solver->take_initial(std::move(ip.thermal), ip.entropy_given);
+    return solver;
+  });
+}
+
+template <template <class> class Scheme>
+std::unique_ptr<HydroSolver> restore_solver(const Checkpoint& state, const HydroParams& params) {
+  check_checkpoint_header(state, params);
+  return with_kernel(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
+    Scheme<K>::check(params);
+    std::vector<double> m;  // a store of the saved size (its values are restored below)
+    restore_from(m, state, "particles/m/0");
+    typename Scheme<K>::Store p;
+    p.resize(m.size());
+    auto solver = std::make_unique<Solver<Scheme<K>>>(std::move(p), params);
+    solver->restore(state);
+    return solver;
+  });
+}
+
+template <template <class> class Scheme> SchemeEntry scheme_entry() {
+  return {Scheme<physics::CubicSpline<3>>::name, &make_solver<Scheme>, &restore_solver<Scheme>};
+}
+
+}  // namespace sphtask::tasks

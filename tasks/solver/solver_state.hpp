@@ -1,0 +1,50 @@
+#pragma once
+// Everything a solver holds, for one scheme S (a Scheme<K> of schemes/<name>/scheme.hpp): the
+// particles, the scheme, the time bins, the cell grid with its sub-cell bounds, the blocks'
+// slots, and the context of the fire in progress. The solver's parts (node bodies, grid policy,
+// diagnostics, checkpoints) are functions of it.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "tasks/cells/cell_bounds.hpp"
+#include "tasks/cells/cell_grid.hpp"
+#include "tasks/loops/limiter.hpp"
+#include "tasks/loops/pair_loop.hpp"
+#include "tasks/physics/kernel.hpp"
+#include "tasks/solver/hydro_solver.hpp"
+#include "tasks/solver/step_context.hpp"
+#include "tasks/solver/time_bins.hpp"
+
+namespace sphtask::tasks {
+
+template <class S> struct SolverState {
+  using K = typename S::Kernel;
+  static constexpr int D = K::dim;
+  using Store = typename S::Store;
+
+  SolverState(Store particles, const HydroParams& params) : prm(params), p(std::move(particles)), scheme(p, prm) {}
+  SolverState(const SolverState&) = delete;  // the scheme refers to p
+
+  HydroParams prm;
+  Store p;
+  S scheme;
+  TimeBins clock;
+  std::unique_ptr<CellGrid<D>> grid;
+  std::vector<Bounds<D>> bounds;             // per sub-cell: written by drift (boxes) and ghost (supports)
+  std::vector<BlockSlot> slots;
+  std::vector<std::vector<int>> neighbours;  // the blocks within one block of each block
+  std::vector<std::uint8_t> active_before;   // blocks active in the last step (they open new steps)
+  double h_cell_limit = 0;                   // the largest h the cells allow (the predictions use it)
+  int graph_builds = 0;
+  StepContext ctx;                           // of the fire in progress: constant during it
+
+  Range block_range(int b) const { return {grid->block_begin(b), grid->block_end(b)}; }
+  // With the limiter: the Courant step a sleeping neighbour would take, in ticks.
+  LimiterParams limiter() const {
+    return {!prm.global_time_step ? prm.max_bin_difference : -1, 2 * physics::kernel_gamma<K> * prm.cfl, clock.tick};
+  }
+  BinLimits bin_limits() const { return {prm.dt_max, prm.max_bin_difference}; }
+};
+
+}  // namespace sphtask::tasks
