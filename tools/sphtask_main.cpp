@@ -1,4 +1,4 @@
-// sphtask: run Gadget-2 SPH from a parameter file, an initial-conditions file, or the built-in Sod tube.
+// sphtask: run SPH (Gadget-2 entropy SPH by default) from a parameter file, an initial-conditions file, or the built-in Sod tube.
 // A thin user of the public API; exit codes: 0 ok, 1 internal error, 2 bad input or options,
 // 3 numerical failure at run time, 4 output could not be written, 5 stopped by SIGINT/SIGTERM
 // after writing a checkpoint.
@@ -59,6 +59,8 @@ void add_options(CLI::App& app, Options& o) {
     const char* help;
     bool non_negative = false;
   };
+  std::string scheme_help = "SPH scheme:";
+  for (const std::string& name : sphtask::schemes()) scheme_help += " " + name;
   for (const Shorthand& sh : {Shorthand{"-t,--threads", "Scheduler:threads", "worker threads (0: all cores)", true},
                               Shorthand{"--t-end", "TimeIntegration:time_end", "end time"},
                               Shorthand{"--steps", "TimeIntegration:max_steps", "maximum number of steps", true},
@@ -68,6 +70,7 @@ void add_options(CLI::App& app, Options& o) {
                               Shorthand{"--eta", "SPH:resolution_eta", "resolution_eta, h = eta (m/rho)^(1/D) (1.2348)"},
                               Shorthand{"--alpha", "SPH:viscosity_alpha", "artificial viscosity alpha (0.8)"},
                               Shorthand{"--gamma", "EoS:gamma", "adiabatic index (5/3)"},
+                              Shorthand{"--scheme", "SPH:scheme", ""},
                               Shorthand{"--kernel", "SPH:kernel", "cubic_spline | quintic_spline | wendland_c2"},
                               Shorthand{"--viscosity", "SPH:viscosity", "constant | balsara | morris_monaghan"},
                               Shorthand{"--h-tolerance", "SPH:h_tolerance", "tolerance of the h iteration (1e-4)"},
@@ -77,9 +80,10 @@ void add_options(CLI::App& app, Options& o) {
                               Shorthand{"--checkpoint-dt", "Restarts:delta_time", "simulation time between checkpoints", true},
                               Shorthand{"--checkpoint-hours", "Restarts:delta_hours", "wall-clock hours between checkpoints", true}}) {
     const std::string key = sh.key;
+    const std::string help = key == "SPH:scheme" ? scheme_help + " (gadget2 is the default)" : sh.help;
     CLI::Option* opt = app.add_option_function<std::string>(
         sh.flags, [&o, key](const std::string& v) { o.shorthand.push_back(key + "=" + v); },
-        std::string(sh.help) + "  [" + key + "]");
+        help + "  [" + key + "]");
     if (sh.non_negative) opt->check(non_negative);
   }
   app.add_option("--snapshot-times", [&o](const std::vector<std::string>& v) {
@@ -103,7 +107,7 @@ void add_options(CLI::App& app, Options& o) {
 
 class Progress {
  public:
-  Progress(bool quiet, std::size_t n) : quiet_(quiet), n_(n) {}
+  explicit Progress(bool quiet) : quiet_(quiet) {}
 
   void step(const sphtask::StepInfo& s) {
     step_seconds_ += s.wall_seconds;
@@ -145,7 +149,6 @@ class Progress {
 
  private:
   bool quiet_;
-  std::size_t n_;
   std::int64_t steps_ = 0;
   std::uint64_t updates_ = 0;
   double step_seconds_ = 0;
@@ -190,7 +193,7 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
   if (timeline && timeline->wants(1)) engine.record_timeline(true);
 
-  Progress progress(o.quiet, engine.size());
+  Progress progress(o.quiet);
   const sphtask::Totals start = engine.totals();
   sphtask::RunObserver observer;
   observer.on_step = [&](const sphtask::StepInfo& s) {
@@ -246,7 +249,7 @@ int restart(const Options& o, const std::vector<std::string>& overrides) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sphtask: Gadget-2 entropy SPH on a oneTBB task graph"};
+  CLI::App app{"sphtask: SPH on a oneTBB task graph (Gadget-2 entropy SPH by default)"};
   Options o;
   add_options(app, o);
   try {

@@ -64,7 +64,7 @@ template <class K, bool Symmetric, bool Curl, bool Bins> struct DensityInteracti
     double h_inv, m;
     Sums s;
   };
-  Acc begin(std::uint32_t i, const std::array<double, D>&) const {
+  Acc begin(std::uint32_t i) const {
     Acc a;
     for (int d = 0; d < D; ++d) a.v[d] = v[d][i];
     a.h_inv = 1.0 / h[i];

@@ -56,7 +56,7 @@ template <class K, bool Symmetric, bool Bins, class Terms> struct ForceInteracti
     double m, rate, vsig;
     LimiterView::Acc lim;
   };
-  Acc begin(std::uint32_t i, const std::array<double, D>&) const {
+  Acc begin(std::uint32_t i) const {
     Acc acc;
     for (int d = 0; d < D; ++d) {
       acc.v[d] = v[d][i];

@@ -29,42 +29,62 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 //   support2              (H / h)^2 of the kernel
 //   x[d][i], h[i]         positions and smoothing lengths
 //   active(i)             whether i's sums are updated in this fire (individual time steps)
-//   begin(i, xi) -> Acc   i's accumulators (loaded), xi = x_i - shift
+//   begin(i) -> Acc       i's accumulators (loaded)
 //   pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j)   one pair within reach
 //   end(i, acc)           stores i's accumulators
-//
+
+// Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, cj.end): the inner
+// loop of every neighbour loop.
+template <class I>
+[[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
+                                            double Hi2, bool active_i, typename I::Acc& acc, std::uint32_t j0,
+                                            std::uint32_t j_end, bool same_cell) {
+  constexpr int D = I::dim;
+  constexpr double g2 = I::support2;
+  for (std::uint32_t j = j0; j < j_end; ++j) {
+    if (same_cell && j == i) continue;
+    const bool active_j = it.active(j);
+    if (!active_i && !active_j) continue;
+    std::array<double, D> dx;
+    double r2 = 0;
+    for (int d = 0; d < D; ++d) {
+      dx[d] = xi[d] - it.x[d][j];
+      r2 += dx[d] * dx[d];
+    }
+    // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
+    const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
+    if (r2 >= Hi2 && (!I::j_support || r2 >= Hj2)) continue;
+    it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j);
+  }
+}
+
+// Whether particle i at xi can reach anything in the box far (with its own support or, if the
+// interaction counts them, the box's supports).
+template <class I> [[gnu::always_inline]] inline bool out_of_reach(const std::array<double, I::dim>& xi, double Hi2,
+                                                                   const Bounds<I::dim>* far) {
+  return far && gap2<I::dim>(xi, *far) >= std::max(Hi2, I::j_support ? far->support * far->support : 0.0);
+}
+
+template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t i, const std::array<double, I::dim>& shift) {
+  std::array<double, I::dim> xi;
+  for (int d = 0; d < I::dim; ++d) xi[d] = it.x[d][i] - shift[d];
+  return xi;
+}
+
 // pair_loop visits (i in ci, j in cj) with x_j + shift. With same_cell (ci == cj, zero shift) each
 // pair is visited once when symmetric and i never meets itself. With far, the bounds of cj,
 // particles i out of reach of all of cj are skipped.
 template <class I>
 void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
                const Bounds<I::dim>* far = nullptr) {
-  constexpr int D = I::dim;
-  constexpr double g2 = I::support2;
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
-    std::array<double, D> xi;
-    for (int d = 0; d < D; ++d) xi[d] = it.x[d][i] - shift[d];
-    const double Hi2 = g2 * it.h[i] * it.h[i];
-    if (far && gap2<D>(xi, *far) >= std::max(Hi2, I::j_support ? far->support * far->support : 0.0)) continue;
+    const std::array<double, I::dim> xi = shifted(it, i, shift);
+    const double Hi2 = I::support2 * it.h[i] * it.h[i];
+    if (out_of_reach<I>(xi, Hi2, far)) continue;
     const bool active_i = it.active(i);
     if (!I::symmetric && !active_i) continue;
-    auto acc = it.begin(i, xi);
-    const std::uint32_t j0 = (same_cell && I::symmetric) ? i + 1 : cj.begin;
-    for (std::uint32_t j = j0; j < cj.end; ++j) {
-      if (same_cell && j == i) continue;
-      const bool active_j = it.active(j);
-      if (!active_i && !active_j) continue;
-      std::array<double, D> dx;
-      double r2 = 0;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = xi[d] - it.x[d][j];
-        r2 += dx[d] * dx[d];
-      }
-      // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
-      const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
-      if (r2 >= Hi2 && (!I::j_support || r2 >= Hj2)) continue;
-      it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j);
-    }
+    auto acc = it.begin(i);
+    pair_row(it, i, xi, Hi2, active_i, acc, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell);
     if (active_i) it.end(i, acc);
   }
 }
@@ -89,11 +109,18 @@ void stencil_subcells(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bou
                        &bounds[cn * CellGrid<D>::subcells + sub]});
 }
 
-// One particle against a list of sub-cells with a one-sided interaction (the ghost's gather).
+// One active particle against a list of sub-cells with a one-sided interaction (the ghost's
+// gather): the same pairs, in the same order, as pair_loop over each sub-cell in turn.
 template <class I> void gather_loop(const I& it, std::uint32_t i, const std::vector<NeighbourRange<I::dim>>& ranges) {
   static_assert(!I::symmetric, "a gather updates one particle");
-  for (const NeighbourRange<I::dim>& nb : ranges)
-    pair_loop(it, Range{i, i + 1}, nb.range, nb.shift, nb.shift == std::array<double, I::dim>{}, nb.bounds);
+  const double Hi2 = I::support2 * it.h[i] * it.h[i];
+  auto acc = it.begin(i);
+  for (const NeighbourRange<I::dim>& nb : ranges) {
+    const std::array<double, I::dim> xi = shifted(it, i, nb.shift);
+    if (out_of_reach<I>(xi, Hi2, nb.bounds)) continue;
+    pair_row(it, i, xi, Hi2, true, acc, nb.range.begin, nb.range.end, nb.shift == std::array<double, I::dim>{});
+  }
+  it.end(i, acc);
 }
 
 // A cell pair as a task body runs it: sub-cell by sub-cell, skipping sub-cell pairs whose boxes

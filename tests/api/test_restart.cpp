@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "../physics/scenes.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/ic_reader.hpp"
 
 using namespace sphtask;
@@ -104,6 +105,41 @@ TEST_CASE("a damaged or foreign checkpoint is an input error naming the file") {
   const std::string snapshot = (dir / "snap.hdf5").string();
   e.write_snapshot(snapshot);  // a snapshot is not a checkpoint
   CHECK_THROWS_WITH_AS(Engine::from_checkpoint(snapshot), doctest::Contains("snap.hdf5"), input_error);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a checkpoint of another format or scheme signature is refused, naming the difference") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_signature";
+  fs::remove_all(dir);
+  Engine e = Engine::from_arrays(hot_spot(), config());
+  e.step();
+  const std::string good = (dir / "checkpoint_0000000001.hdf5").string();
+  fs::create_directories(dir);
+  e.write_checkpoint(good);
+  CHECK_NOTHROW(Engine::from_checkpoint(good));
+  // Rewrites the checkpoint with one blob changed (or removed when text is empty).
+  auto edited = [&](const std::string& blob, const std::string& text) {
+    auto blobs = io::read_checkpoint_file(good);
+    if (text.empty()) blobs.erase(blob);
+    else blobs[blob] = std::vector<std::byte>(reinterpret_cast<const std::byte*>(text.data()),
+                                              reinterpret_cast<const std::byte*>(text.data() + text.size()));
+    std::vector<io::NamedBytes> out;
+    for (const auto& [name, bytes] : blobs) out.push_back({name, bytes});
+    const std::string path = (dir / "edited.hdf5").string();
+    io::write_checkpoint_file(path, out);
+    return path;
+  };
+  // A checkpoint made with other physics than its own scene says (or by another build).
+  auto blobs = io::read_checkpoint_file(good);
+  std::string signature(reinterpret_cast<const char*>(blobs["solver/signature"].data()), blobs["solver/signature"].size());
+  const std::size_t at = signature.find("eta=");
+  REQUIRE(at != std::string::npos);
+  signature.replace(at, signature.find('\n', at) - at, "eta=1.5");
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/signature", signature)),
+                       doctest::Contains("made with eta=1.5, but this run has eta=1.2348"), input_error);
+  // A checkpoint of the format before versions were written.
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/format", "")),
+                       doctest::Contains("written by an older sphtask (no format version)"), input_error);
   fs::remove_all(dir);
 }
 

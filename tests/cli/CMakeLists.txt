@@ -18,6 +18,8 @@ sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
 sphtask_cli_test(cli_swift_t0 swift_t0.py ${SPHTASK_SHARED_DATA})
 # Sod at t = 0.1, 1D and 3D, two resolutions each: L1 bounds and convergence.
 sphtask_cli_test(cli_sod_convergence sod_convergence.py)
+# The second scheme through the same graph: density-energy SPH on the same tubes and bounds.
+sphtask_cli_test(cli_sod_density_energy sod_convergence.py density_energy)
 # Hard cases through tools/scenes/*.yml: Sedov 3D (energy, front radius), Noh 2D plateau, square, Gresho, KH growth.
 sphtask_cli_test(cli_hard_cases hard_cases.py)
 # Individual time steps on Sedov 3D: energy, front, saved updates; the limiter on against off.

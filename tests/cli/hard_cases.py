@@ -26,7 +26,8 @@ global_time_step 0, max_bin_difference 2); the figures with global steps are giv
           10% bound is small at this resolution (res 24: 0.883, res 64 is SWIFT's 128^2).
   square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme): L1_P_rel, f_out (dense
           particles outside the square) and corner_gap (in dense spacings) below ~1.25 x measured.
-  gresho  res 48 (2,304 particles), t = 1, gresho.yml: L1 v_phi below ~1.25 x measured.
+  gresho  res 48 (2,304 particles), t = 1, gresho.yml: L1 v_phi below ~1.25 x measured, with the
+          Gadget-2 scheme and with density-energy SPH (SPH:scheme density_energy: measured 0.1978).
   kh      res 64 (3,083 particles): kh_modern.yml to t = 2 (snapshots every 0.05) runs, and the
           growth rate fitted over 0.1 <= t <= 0.5 is within a factor 3 of linear theory (5.92);
           kh.yml (Gadget-2 scheme) to t = 1 runs without error (its fitted rate is printed).
@@ -137,11 +138,12 @@ def square(c):
 
 def gresho(c):
     ic = c.ic("gresho", "make_gresho.py", "--res", "48")
-    files, wall = c.run("gresho", ic, "gresho")
-    r = score.score_gresho(score.read_snapshot(files[-1]))
-    c.lines.append(f"gresho res 48 (N {r['N']}), t = {r['t']:g}: {wall:.1f} s")
-    c.check(r["L1_vphi"] < GRESHO_BOUND, f"L1 v_phi = {r['L1_vphi']:.5g} < {GRESHO_BOUND} "
-                                         f"(peak {r['vphi_peak']:.3f} at r = {r['r_peak']:.2f})")
+    for scheme in ("gadget2", "density_energy"):
+        files, wall = c.run("gresho", ic, "gresho_" + scheme, f"SPH:scheme={scheme}")
+        r = score.score_gresho(score.read_snapshot(files[-1]))
+        c.lines.append(f"gresho res 48 (N {r['N']}), t = {r['t']:g}, {scheme}: {wall:.1f} s")
+        c.check(r["L1_vphi"] < GRESHO_BOUND, f"L1 v_phi = {r['L1_vphi']:.5g} < {GRESHO_BOUND} "
+                                             f"(peak {r['vphi_peak']:.3f} at r = {r['r_peak']:.2f})")
 
 
 def kh(c):

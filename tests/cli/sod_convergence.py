@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """Sod shock tubes at t = 0.1 in 1D and 3D at two resolutions: L1 errors below bounds, falling with N.
 
-usage: sod_convergence.py SPHTASK_BIN
+usage: sod_convergence.py SPHTASK_BIN [SCHEME]
+
+SCHEME (SPH:scheme, default gadget2): the same runs and bounds for another registered scheme
+(density_energy measures within 1% of gadget2 on these tubes: 1D res 64 0.002986, res 128 0.001510;
+3D res 8 0.02601, res 12 0.02537).
 
 For each (dim, res): tools/ics/make_sod.py --dim DIM --res RES, then
 `sphtask -i IC --t-end 0.1 -t 2 -q -o OUT`, and tools/score_sod.py --json on the final snapshot
@@ -52,9 +56,10 @@ def run(args, timeout=120):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: sod_convergence.py SPHTASK_BIN")
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: sod_convergence.py SPHTASK_BIN [SCHEME]")
     binary = os.path.abspath(sys.argv[1])
+    scheme = sys.argv[2] if len(sys.argv) == 3 else "gadget2"
     tmp = tempfile.mkdtemp(prefix="sphtask_sod_convergence_")
     rows, problems = [], []
     try:
@@ -63,7 +68,7 @@ def main():
             out = os.path.join(tmp, f"out{dim}d_{res}")
             run([sys.executable, MAKE_SOD, "--dim", str(dim), "--res", str(res), "-o", ic])
             t0 = time.perf_counter()
-            run([binary, "-i", ic, "--t-end", str(T_END), "-t", "2", "-q", "-o", out])
+            run([binary, "-i", ic, "--t-end", str(T_END), "-t", "2", "-q", "-o", out, "-P", f"SPH:scheme={scheme}"])
             wall = time.perf_counter() - t0
             snaps = sorted(x for x in os.listdir(out) if x.startswith("snapshot_") and x.endswith(".hdf5"))
             s = json.loads(run([sys.executable, SCORE, "--json", os.path.join(out, snaps[-1])]))
@@ -93,9 +98,9 @@ def main():
     if len(rows) != len(RUNS) and not problems:
         problems.append("not every run was scored")
     if problems:
-        print("sod_convergence.py: FAIL:\n  " + "\n  ".join(problems))
+        print(f"sod_convergence.py ({scheme}): FAIL:\n  " + "\n  ".join(problems))
         return 1
-    print("sod_convergence.py: OK: every L1 below its bound, L1_rho and L1_P fall with resolution")
+    print(f"sod_convergence.py ({scheme}): OK: every L1 below its bound, L1_rho and L1_P fall with resolution")
     return 0
 
 

@@ -1,5 +1,5 @@
-// Conservation through the whole engine: momentum to round-off with pairwise-antisymmetric forces,
-// and total energy of a smooth adiabatic flow with global time steps.
+// Conservation through the whole engine, for every registered scheme: momentum to round-off with
+// pairwise-antisymmetric forces, and total energy of a smooth adiabatic flow with global time steps.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,13 +10,14 @@ using namespace sphtask;
 
 namespace {
 double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-}  // namespace
 
-TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-12 over 50 steps") {
-  // One shared time step: every pair force acts on both particles over the same step. (With
-  // individual steps a particle and its slower neighbour are kicked over different steps, and
-  // momentum is conserved only to the integration error: test_time_bins.cpp measures it.)
+// One shared time step: every pair force acts on both particles over the same step. (With
+// individual steps a particle and its slower neighbour are kicked over different steps, and
+// momentum is conserved only to the integration error: test_time_bins.cpp measures it.)
+void momentum_of_a_random_box(const std::string& scheme) {
+  CAPTURE(scheme);
   Config c;
+  c.sph.scheme = scheme;
   c.time_integration.global_time_step = true;
   c.scheduler.threads = 2;
   c.scheduler.block_particles = 64;
@@ -39,8 +40,10 @@ TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-1
   CHECK(e.graph_stats().builds == 1);
 }
 
-TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 100 steps") {
+void energy_of_a_smooth_flow(const std::string& scheme) {
+  CAPTURE(scheme);
   Config c;
+  c.sph.scheme = scheme;
   c.scheduler.threads = 2;
   c.scheduler.block_particles = 64;
   Engine e = Engine::from_arrays(test::periodic_box(12, 0.1, true, 0.0), c);
@@ -57,6 +60,16 @@ TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 10
   MESSAGE("largest |E(t)/E(0) - 1| = ", worst, " over 100 steps to t = ", e.time());
   CHECK(worst < 1e-4);
   CHECK(std::fabs(e.totals().kinetic / kinetic0 - 1) > 1e-6);  // the flow did evolve
+}
+
+}  // namespace
+
+TEST_CASE("total momentum of a random-velocity periodic box is conserved to 1e-12 over 50 steps") {
+  for (const std::string& scheme : schemes()) momentum_of_a_random_box(scheme);
+}
+
+TEST_CASE("total energy of a smooth adiabatic flow drifts less than 1e-4 over 100 steps") {
+  for (const std::string& scheme : schemes()) energy_of_a_smooth_flow(scheme);
 }
 
 TEST_CASE("open boundaries: a cube of gas expands into vacuum without wrapping, conserving momentum") {

@@ -16,8 +16,9 @@ struct Run {
   int threads_seen = 0;
 };
 
-Run run(int threads, const std::filesystem::path& dir) {
+Run run(int threads, const std::filesystem::path& dir, const std::string& scheme) {
   Config c;
+  c.sph.scheme = scheme;
   c.scheduler.threads = threads;
   c.scheduler.block_particles = 48;  // many small tasks: plenty of interleaving between threads
   Engine e = Engine::from_arrays(test::periodic_box(16, 0.5, false, 0.3), c);
@@ -26,18 +27,18 @@ Run run(int threads, const std::filesystem::path& dir) {
   e.step();
   std::set<int> threads_used;
   for (const TaskRecord& r : e.timeline()) threads_used.insert(r.thread);
-  Run out{(dir / (std::to_string(threads) + "_threads.hdf5")).string(), static_cast<int>(threads_used.size())};
+  Run out{(dir / (scheme + "_" + std::to_string(threads) + "_threads.hdf5")).string(),
+          static_cast<int>(threads_used.size())};
   e.write_snapshot(out.snapshot);
   return out;
 }
 
-}  // namespace
-
-TEST_CASE("snapshots after 20 steps are bitwise identical for 1, 2 and 4 threads") {
+void identical_for_any_thread_count(const std::string& scheme) {
+  CAPTURE(scheme);
   ThreadAllowance allow(4);  // 4 threads even on a 2-core machine
   const auto dir = std::filesystem::temp_directory_path() / "sphtask_determinism";
   std::filesystem::create_directories(dir);
-  const Run one = run(1, dir), two = run(2, dir), four = run(4, dir);
+  const Run one = run(1, dir, scheme), two = run(2, dir, scheme), four = run(4, dir, scheme);
   CHECK(one.threads_seen == 1);
   CHECK(two.threads_seen == 2);
   CHECK(four.threads_seen >= 3);  // the work really was spread over the threads
@@ -53,4 +54,10 @@ TEST_CASE("snapshots after 20 steps are bitwise identical for 1, 2 and 4 threads
   CHECK(io::read_int_dataset(one.snapshot, "/PartType0/ParticleIDs") ==
         io::read_int_dataset(four.snapshot, "/PartType0/ParticleIDs"));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("snapshots after 20 steps are bitwise identical for 1, 2 and 4 threads, for every scheme") {
+  for (const std::string& scheme : schemes()) identical_for_any_thread_count(scheme);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// sphtask: Gadget-2 entropy SPH on a oneTBB task graph. The public API (no TBB, HDF5 or Eigen
-// types here): build an Engine from an initial-conditions file or from arrays, step it, read
-// its fields, write snapshots.
+// sphtask: SPH on a oneTBB task graph (Gadget-2 entropy SPH by default). The public API (no TBB,
+// HDF5 or Eigen types here): build an Engine from an initial-conditions file or from arrays, step
+// it, read its fields, write snapshots.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -48,8 +48,7 @@ enum class Potential { none, constant, point_mass };
 SPHTASK_API std::string_view name_of(Kernel k);
 SPHTASK_API std::string_view name_of(Viscosity v);
 SPHTASK_API std::string_view name_of(Potential p);
-// The registered SPH schemes (SPH:scheme), the default first: gadget2 (Gadget-2 entropy SPH),
-// density_energy (density-energy SPH with grad-h terms, Price 2012).
+// The registered SPH schemes (SPH:scheme), the default (gadget2: Gadget-2 entropy SPH) first.
 SPHTASK_API std::vector<std::string> schemes();
 
 // The engine's settings, in the sections and with the names and defaults of the parameter file
@@ -251,7 +250,9 @@ class SPHTASK_API Engine {
   // (used_parameters.yml). On an engine made by from_checkpoint it continues the saved run.
   RunResult run(const RunPlan& plan, const RunObserver& observer = {}, const std::string& used_parameters = {});
 
-  FieldView field(std::string_view name) const;  // x v m h rho A u P v_pred a Adot v_sig ...
+  // A field by name: one of field_names() (the core fields x v m h rho a v_pred ..., the scheme's
+  // own, such as A and Adot for Gadget-2, and its derived ones, such as u and P).
+  FieldView field(std::string_view name) const;
   std::span<const std::int64_t> ids() const;
   std::vector<std::string> field_names() const;
   Totals totals() const;
