@@ -34,7 +34,7 @@ struct LimiterView {
   void end(std::uint32_t i, const Acc& a) const { min_ngb_bin[i] = static_cast<std::int8_t>(a.ngb_bin); }
 
   template <bool Symmetric>
-  void pair(Acc& a, std::uint32_t i, std::uint32_t j, bool active_i, bool active_j, double v_sig,
+  [[gnu::always_inline]] void pair(Acc& a, std::uint32_t i, std::uint32_t j, bool active_i, bool active_j, double v_sig,
             const LimiterParams& lp) const {
     const int bin_j = bin[j];
     if (active_i) a.ngb_bin = std::min(a.ngb_bin, bin_j);
