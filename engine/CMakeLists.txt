@@ -7,6 +7,10 @@ configure_file(include/sphtask/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 add_library(sphtask_engine SHARED
   src/engine.cpp
   src/run.cpp
+  src/run_files.cpp
+  src/checkpoint.cpp
+  src/output_lock.cpp
+  src/thread_check.cpp
   src/parameters.cpp
   src/particle_setup.cpp
   src/snapshot.cpp

@@ -7,6 +7,7 @@ add_library(sphtask_io STATIC
   ic_header.cpp
   ic_reader.cpp
   checkpoint_file.cpp
+  durable_file.cpp
   parameter_file.cpp
   particle_checks.cpp
   snapshot_writer.cpp)

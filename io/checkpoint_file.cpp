@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/durable_file.hpp"
 #include "io/error.hpp"
 #include "io/hdf5_handle.hpp"
 #include "io/hdf5_read.hpp"
@@ -25,30 +26,33 @@ std::string escaped(std::string name, char from, char to) {
 
 void write_checkpoint_file(const std::string& path, const std::vector<NamedBytes>& blobs) {
   h5::silence_errors();
+  std::uint64_t bytes = 64 << 10;  // the blobs and their metadata: a full disk is found before writing
+  for (const NamedBytes& b : blobs) bytes += b.bytes.size() + 1024;
+  require_space(path, bytes);
   const std::string tmp = path + ".tmp";
   try {
     {
-      const h5::File file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+      h5::File file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
       if (!file) throw OutputError(fmt::format("{}: cannot create the checkpoint", tmp));
-      const h5::Group g = detail::create_group(file.get(), group_name);
-      for (const NamedBytes& b : blobs) {
-        const hsize_t n = b.bytes.size();
-        const h5::Dataspace space(H5Screate_simple(1, &n, nullptr));
-        const h5::Dataset d(
-            H5Dcreate2(g.get(), escaped(b.name, '/', '|').c_str(), H5T_STD_U8LE, space.get(), H5P_DEFAULT,
-                       H5P_DEFAULT, H5P_DEFAULT));
-        if (!d || (n > 0 && H5Dwrite(d.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, b.bytes.data()) < 0))
-          throw OutputError(fmt::format("{}: cannot write {} (disk full?)", tmp, b.name));
-      }
+      {
+        const h5::Group g = detail::create_group(file.get(), group_name);
+        for (const NamedBytes& b : blobs) {
+          const hsize_t n = b.bytes.size();
+          const h5::Dataspace space(H5Screate_simple(1, &n, nullptr));
+          const h5::Dataset d(H5Dcreate2(g.get(), escaped(b.name, '/', '|').c_str(), H5T_STD_U8LE, space.get(),
+                                         H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+          if (!d || (n > 0 && H5Dwrite(d.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, b.bytes.data()) < 0))
+            throw OutputError(fmt::format("{}: cannot write {} (disk full?)", tmp, b.name));
+        }
+      }  // every object closed before the file, so that its close is the real one
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw OutputError(fmt::format("{}: cannot write (disk full?)", tmp));
+      if (file.close() < 0) throw OutputError(fmt::format("{}: cannot close (disk full?)", tmp));
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw OutputError(fmt::format("{}: cannot rename the checkpoint: {}", path, ec.message()));
   } catch (const OutputError&) {
     std::remove(tmp.c_str());
     throw;
   }
+  commit_file(tmp, path);
 }
 
 std::map<std::string, std::vector<std::byte>> read_checkpoint_file(const std::string& path) {

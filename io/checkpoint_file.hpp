@@ -1,6 +1,6 @@
 #pragma once
 // Checkpoint files: named byte blobs in an HDF5 file (one uint8 dataset each), written under a
-// temporary name and renamed when complete, so a crash never leaves a file that looks whole.
+// temporary name, synced and renamed when complete, so a crash never leaves a file that looks whole.
 // What the blobs mean is the engine's business; the file only keeps the bytes exactly.
 #include <cstddef>
 #include <map>

@@ -4,7 +4,15 @@
 
 namespace sphtask::io::h5 {
 
-void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_errors() {
+  // HDF5 1.10 cannot close a file whose final flush failed (a full disk): the file stays open,
+  // half closed, and the library's exit handler crashes closing it again. Without that handler
+  // (set before the library's first use) such a file is left to the operating system; every
+  // other file is closed by its owner before exit.
+  static const bool no_exit_handler = H5dont_atexit() >= 0;
+  (void)no_exit_handler;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 bool object_exists(hid_t loc, const std::string& path) {
   // Test each prefix "/a", "/a/b", ...: H5Lexists fails (rather than says no) past a missing group.

@@ -25,6 +25,7 @@ InputFile open_input(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) fail_input(path, "", fmt::format("cannot be opened ({})", ec.message()));
   if (!fs::exists(st)) fail_input(path, "", "no such file");
   if (fs::is_directory(st)) fail_input(path, "", "is a directory, not a file");
   if (!fs::is_regular_file(st)) fail_input(path, "", "is not a regular file");

@@ -54,19 +54,25 @@ std::array<double, 3> box_size(const InputFile& in) {
 }
 
 // NumPart_Total[0] combined with the high word (SWIFT's NumPart_Total_HighWord or Gadget-2's
-// NumPart_Total_HW), checked against NumPart_ThisFile.
-std::size_t gas_count(const InputFile& in) {
+// NumPart_Total_HW), checked against NumPart_ThisFile; `others` gets the count of the other types.
+std::size_t gas_count(const InputFile& in, std::uint64_t& others) {
   const auto total =
       required(in, "NumPart_Total", read_int_attribute(in, kHeader, "NumPart_Total"));
   require_count(in, "NumPart_Total", total, {6, 7}, "6 or 7");
-  std::int64_t high = 0;
+  std::vector<std::int64_t> words(total.size(), 0);
   for (const std::string name : {"NumPart_Total_HighWord", "NumPart_Total_HW"}) {
-    if (const auto words = read_int_attribute(in, kHeader, name)) {
-      require_count(in, name, *words, {6, 7}, "6 or 7");
-      high = (*words)[0];
+    if (const auto w = read_int_attribute(in, kHeader, name)) {
+      require_count(in, name, *w, {6, 7}, "6 or 7");
+      for (std::size_t k = 0; k < std::min(w->size(), words.size()); ++k) words[k] = (*w)[k];
       break;
     }
   }
+  const std::int64_t high = words[0];
+  others = 0;
+  for (std::size_t k = 1; k < total.size(); ++k)
+    if (total[k] > 0 || words[k] > 0)
+      others += (static_cast<std::uint64_t>(std::max<std::int64_t>(words[k], 0)) << 32) |
+                static_cast<std::uint64_t>(std::max<std::int64_t>(total[k], 0));
   if (total[0] < 0 || high < 0)
     in.fail(object("NumPart_Total"),
             fmt::format("negative gas particle count ({}, high word {})", total[0], high));
@@ -101,7 +107,7 @@ IcHeader read_ic_header(const InputFile& in) {
   h.dimension = static_cast<int>(dimension);
 
   h.box = box_size(in);
-  h.n = gas_count(in);
+  h.n = gas_count(in, h.others);
   h.time = scalar(in, "Time", 0);
 
   if (const auto flag = read_attribute(in, kHeader, "Flag_Entropy_ICs")) {

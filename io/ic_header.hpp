@@ -2,6 +2,7 @@
 // The /Header of a SWIFT / Gadget IC or snapshot, parsed and checked.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "io/hdf5_read.hpp"
 
@@ -13,6 +14,7 @@ struct IcHeader {
   double time = 0;
   bool entropy_given = false;
   std::size_t n = 0;      // gas particles, NumPart_Total[0] with its high word
+  std::uint64_t others = 0;  // particles of the other types (1-5 or 1-6), which are not read
   double mass_table = 0;  // MassTable[0], 0 when absent
 };
 

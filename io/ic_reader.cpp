@@ -76,6 +76,7 @@ InitialConditions read_ic(const std::string& path) {
   ic.time = header.time;
   ic.entropy_given = header.entropy_given;
   ic.n = header.n;
+  ic.other_particles = header.others;
   const std::size_t n = ic.n;
 
   FieldNames names;

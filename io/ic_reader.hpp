@@ -14,6 +14,7 @@ struct InitialConditions {
   double time = 0;                        // Header/Time (default 0)
   bool entropy_given = false;             // Header/Flag_Entropy_ICs: u[] holds A instead of u
   std::size_t n = 0;
+  std::uint64_t other_particles = 0;      // of types 1-5 (not gas): counted, not read
   // Components are separate arrays: x[0] has the n x coordinates, and so on. For
   // dimension < 3 the unused components are read too (and must be the same for all
   // particles, see read_ic).

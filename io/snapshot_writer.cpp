@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "io/durable_file.hpp"
 #include "io/error.hpp"
 #include "io/hdf5_write.hpp"
 
@@ -170,17 +171,20 @@ void write_snapshot(const std::string& path, const SnapshotHeader& header,
   for (const FieldView& f : fields)
     if (const std::string problem = field_problem(f, header.n); !problem.empty())
       throw OutputError(fmt::format("{}: field \"{}\" {}", path, f.name, problem));
+  // The datasets' bytes and a margin for the metadata (~25 KB measured): a full disk is found
+  // before writing.
+  std::uint64_t bytes = 64 << 10;
+  for (const FieldView& f : fields) bytes += static_cast<std::uint64_t>(f.n) * static_cast<std::uint64_t>(f.ncomp) * 8;
+  require_space(path, bytes);
   const std::string tmp = path + ".tmp";
   try {
     write_file(tmp, header, fields);
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw OutputError(fmt::format("cannot rename {} to it ({})", tmp, ec.message()));
   } catch (const std::exception& e) {  // OutputError, or bad_alloc for the row buffer
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     throw OutputError(fmt::format("{}: {}", path, e.what()));
   }
+  commit_file(tmp, path);
 }
 
 }  // namespace sphtask::io

@@ -27,8 +27,9 @@ struct SnapshotHeader {
 // Density -> Densities, InternalEnergy -> InternalEnergies, Entropy -> Entropies,
 // Pressure -> Pressures, and /GasParticles -> /PartType0. Header/RunName is the
 // "MetaData:run_name" parameter when given (as in SWIFT), else "Untitled <code> simulation".
-// The file is written as `path + ".tmp"` and renamed to `path` when complete; on any
-// failure the temporary file is removed and OutputError is thrown.
+// The file is written as `path + ".tmp"`, synced and renamed to `path` when complete (its
+// directory synced too); a disk without room for it is refused before writing; on any failure
+// the temporary file is removed and OutputError is thrown.
 void write_snapshot(const std::string& path, const SnapshotHeader& header,
                     const std::vector<FieldView>& fields);
 

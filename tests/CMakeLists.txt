@@ -11,12 +11,10 @@ function(sphtask_test name)
   target_link_libraries(${name} PRIVATE sphtask_test_main ${T_LIBS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "SPHTASK_SHARED_DATA=${SPHTASK_SHARED_DATA};SPHTASK_BIN=$<TARGET_FILE:sphtask>"
+    ENVIRONMENT "SPHTASK_BIN=$<TARGET_FILE:sphtask>"
     LABELS "${T_LABELS}")
 endfunction()
 
-# The SWIFT reference run beside the checkout (../shared/data); tests that need it skip without it.
-set(SPHTASK_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "SWIFT reference data")
 
 add_subdirectory(io)
 add_subdirectory(api)

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <thread>
 
@@ -37,6 +38,8 @@ struct Options {
   int default_res = 16;
   bool quiet = false, dry_run = false;
   std::string timeline, timeline_steps, dump_graph, restart;
+  bool restart_given = false;
+  bool output_given = false;  // -o or Snapshots:output_dir on the command line
 };
 
 // CLI11's NonNegativeNumber prints its upper bound (DBL_MAX) in full; this says what is meant.
@@ -93,10 +96,17 @@ void add_options(CLI::App& app, Options& o) {
       return true;
     }, "explicit output times  [Snapshots:output_times]")->delimiter(',');
   app.add_option("--default-res", o.default_res, "built-in scene: particles across the tube's dense side")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000));
   app.add_flag_callback("--global-dt", [&o] { o.shorthand.push_back("TimeIntegration:global_time_step=1"); },
                         "one shared time step instead of individual ones  [TimeIntegration:global_time_step]");
-  app.add_option("--restart", o.restart, "continue from the newest checkpoint in this directory");
+  app.add_option_function<std::string>(
+      "--restart",
+      [&o](const std::string& dir) {
+        o.restart = dir;
+        o.restart_given = true;
+      },
+      "continue from the newest checkpoint in this directory (outputs go beside it)");
   app.add_option("--timeline", o.timeline, "write every task node's thread and start/end time to this CSV");
   app.add_option("--timeline-steps", o.timeline_steps, "steps to record: A:B, A: or A (default: all)");
   app.add_option("--dump-graph", o.dump_graph, "write the task graph as Graphviz DOT");
@@ -172,6 +182,8 @@ int fail(Exit code, const std::string& message) {
   return code;
 }
 
+void warn(const std::string& message) { fmt::print(stderr, "sphtask: warning: {}\n", message); }
+
 // The run itself, the same for a new engine and a restarted one.
 int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, const std::string& source,
         std::chrono::steady_clock::time_point t0) {
@@ -181,9 +193,10 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   const int threads = scene.config.scheduler.threads;
   const int used_threads = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   if (!o.quiet)
-    fmt::print("sphtask {}: {}: {} particles, {}D, {} threads, t = {:.6g} -> {:.6g}, first dt {:.3e}\n",
+    fmt::print("sphtask {}: {}: {} particles, {}D, {} threads, t = {:.6g} -> {:.6g}, first dt {:.3e}, output {}\n",
                sphtask::version(), source, engine.size(), engine.dimension(), used_threads, engine.time(),
-               scene.plan.t_end, engine.next_dt());
+               scene.plan.t_end, engine.next_dt(), scene.plan.output_dir);
+  for (const std::string& notice : engine.notices()) warn(notice);
 
   if (!o.dump_graph.empty()) {
     const std::string summary = sphtask::tools::write_graph_dot(engine.graph_structure(), o.dump_graph);
@@ -209,6 +222,7 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
     if (!o.quiet) fmt::print("checkpoint {} at t = {:.6g}\n", path, t);
   };
   observer.stop_requested = [] { return stop_signal != 0; };
+  observer.on_notice = [](const std::string& message) { warn(message); };
   sphtask::RunResult result;
   try {
     result = engine.run(scene.plan, observer, sphtask::to_yaml(scene));
@@ -227,23 +241,57 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   return ok;
 }
 
-// --restart DIR: the newest checkpoint's engine and run; the command line may change the run's
-// end, outputs and checkpoints, and the thread count (results do not depend on it), not the physics.
+// --restart DIR: the newest complete checkpoint's engine and run (an unreadable newest one is
+// skipped, saying so). The command line may change the run's end, outputs and checkpoints, and
+// the thread count (results do not depend on it), not the physics; --steps counts from here;
+// outputs go beside DIR unless -o says where.
 int restart(const Options& o, const std::vector<std::string>& overrides) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string checkpoint = sphtask::Engine::newest_checkpoint(o.restart);
-  if (checkpoint.empty()) return fail(bad_input, fmt::format("{}: no checkpoint to restart from", o.restart));
-  sphtask::Scene probe;  // just for the thread count
+  if (o.restart.empty()) return fail(bad_input, "--restart: give the directory of the checkpoints");
+  if (!o.params.empty() || !o.ic.empty())
+    return fail(bad_input, "--restart continues the checkpoint's run with its own initial conditions and parameters; "
+                           "-i and a parameter file cannot be given with it");
+  const std::vector<std::string> found = sphtask::Engine::checkpoints(o.restart);
+  if (found.empty()) return fail(bad_input, fmt::format("{}: no checkpoint to restart from", o.restart));
+  sphtask::Scene probe;  // the overrides on their own: the thread count, and what they set
   sphtask::apply_overrides(probe, overrides);
   const int threads = probe.config.scheduler.threads;
   std::optional<sphtask::ThreadAllowance> allowance;
   if (threads > 0) allowance.emplace(threads);
   sphtask::RunPlan plan;
-  sphtask::Engine engine = sphtask::Engine::from_checkpoint(checkpoint, &plan, threads > 0 ? threads : -1);
-  sphtask::Scene scene{engine.config(), plan, {}};
+  std::optional<sphtask::Engine> engine;
+  std::string checkpoint;
+  for (const std::string& path : found) {
+    try {
+      engine.emplace(sphtask::Engine::from_checkpoint(path, &plan, threads > 0 ? threads : -1));
+      checkpoint = path;
+      break;
+    } catch (const sphtask::input_error& e) {
+      if (&path == &found.back()) throw;
+      warn(fmt::format("{}; continuing from the previous checkpoint instead", e.what()));
+    }
+  }
+  const sphtask::Scene saved{engine->config(), plan, {}};
+  sphtask::Scene scene = saved;
   sphtask::apply_overrides(scene, overrides);
-  scene.config = engine.config();
-  return run(o, engine, scene, "restart from " + checkpoint, t0);
+  for (const std::string& key : sphtask::changed_parameters(saved, scene))
+    if (!sphtask::may_change_on_restart(key))
+      return fail(bad_input, fmt::format("{}: {} cannot change when a run continues (the checkpoint has the run's "
+                                         "physics and numerics; the end, the outputs, the checkpoints and the "
+                                         "threads may change)",
+                                         checkpoint, key));
+  if (!o.output_given) {
+    // Beside the checkpoints' directory when they were the run's own OUT/restart: a copied run
+    // directory continues in the copy.
+    const std::filesystem::path dir = std::filesystem::absolute(o.restart).lexically_normal();
+    const std::filesystem::path up = (dir.filename().empty() ? dir.parent_path() : dir).parent_path();
+    if (plan.checkpoint_dir.empty()) scene.plan.output_dir = up.string();
+  }
+  scene.plan.checkpoint_dir = o.restart;
+  // --steps counts from here; a new end alone ends the saved run's step limit.
+  if (probe.plan.max_steps >= 0) scene.plan.max_steps = engine->steps_in_run() + probe.plan.max_steps;
+  else if (std::isfinite(probe.plan.t_end)) scene.plan.max_steps = -1;
+  return run(o, *engine, scene, "restart from " + checkpoint, t0);
 }
 
 }  // namespace
@@ -262,15 +310,18 @@ int main(int argc, char** argv) {
     return fail(bad_input, e.what());
   }
 
-  // From here on a signal stops the run after its current (or first) step, with a checkpoint.
+  // From here on a signal stops the run after its current (or first) step, with a checkpoint. A
+  // file-size limit (ulimit -f) is a write error, not a signal that kills the process.
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     // Defaults, then the parameter file, then the shorthand options, then -P.
     std::vector<std::string> overrides = o.shorthand;
     overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
-    if (!o.restart.empty()) return restart(o, overrides);
+    for (const std::string& ov : overrides) o.output_given |= ov.rfind("Snapshots:output_dir=", 0) == 0;
+    if (o.restart_given) return restart(o, overrides);
     sphtask::Scene scene;
     if (!o.params.empty()) scene = sphtask::load_scene(o.params);
     sphtask::apply_overrides(scene, overrides);

@@ -39,6 +39,7 @@ int Engine::dimension() const { return impl_->dimension; }
 std::size_t Engine::size() const { return impl_->solver->size(); }
 double Engine::time() const { return impl_->time; }
 std::int64_t Engine::steps() const { return impl_->steps; }
+const std::vector<std::string>& Engine::notices() const { return impl_->notices; }
 double Engine::next_dt() const { return impl_->dt_next; }
 const Config& Engine::config() const { return impl_->config; }
 

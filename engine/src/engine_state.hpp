@@ -17,6 +17,7 @@
 #include "io/ic_reader.hpp"
 #include "particle_setup.hpp"
 #include "snapshot.hpp"
+#include "thread_check.hpp"
 #include "tasks/solver/hydro_solver.hpp"
 
 namespace sphtask {
@@ -30,18 +31,28 @@ struct EngineState {
   bool recording = false;
   tbb::task_arena arena;
   std::unique_ptr<tasks::HydroSolver> solver;
+  std::string ic_file;              // where the particles came from, if a file
+  std::vector<std::string> notices;
   // The run in progress, saved with checkpoints so that a restart continues it.
   bool resumed = false;
+  std::uint64_t run_id = 0;
   double run_start = 0;
   std::int64_t run_first_step = 0;
   int next_snapshot = 0;
   double last_written = -unlimited;
   double next_checkpoint = unlimited;
+  RunPlan plan;                     // of the run in progress (its /Parameters in snapshots)
 
   // With initialise false only the cells and the graph are built (a dry run).
   EngineState(const Config& c, io::InitialConditions ic, bool initialise = true)
       : config(c), dimension(ic.dimension), box(ic.box), time(ic.time), arena(threads_of(c)) {
     const tasks::HydroParams params = detail::hydro_params(config, dimension, box, time);
+    detail::check_threads_can_start(arena.max_concurrency());
+    if (ic.path != "arrays") ic_file = ic.path;
+    if (ic.other_particles > 0)
+      notices.push_back(fmt::format("{}: {} particles of types 1-5 (dark matter, stars, ...) are not read: sphtask "
+                                    "evolves the gas (PartType0, {} particles) only",
+                                    ic.path, ic.other_particles, ic.n));
     guarded([&] {
       solver = refused_as_input([&] { return tasks::make_hydro_solver(detail::particles_from_ic(std::move(ic)), params); });
       if (initialise) dt_next = solver->initialise().dt_next;
@@ -53,6 +64,7 @@ struct EngineState {
   EngineState(const Config& c, int dim, const std::array<double, 3>& box_size, const tasks::Checkpoint& state)
       : config(c), dimension(dim), box(box_size), arena(threads_of(c)) {
     const tasks::HydroParams params = detail::hydro_params(config, dimension, box, 0);
+    detail::check_threads_can_start(arena.max_concurrency());
     guarded([&] { solver = refused_as_input([&] { return tasks::restore_hydro_solver(state, params); }); });
   }
 
@@ -96,8 +108,11 @@ struct EngineState {
             rep.max_bin,   rep.sorted,  rep.ghost_iterations, rep.ghost_recomputed, rep.h_capped};
   }
 
+  // The scene in force: the settings, the run in progress, the IC file (a snapshot's /Parameters).
+  Scene scene() const { return {config, plan, ic_file}; }
+
   void write_snapshot(const std::string& path) const {
-    detail::write_snapshot(path, {*solver, config, dimension, box, time});
+    detail::write_snapshot(path, {*solver, scene(), dimension, box, time});
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <map>
 
@@ -72,10 +73,10 @@ std::string one(const Values& v) {
 }
 
 double to_double(const std::string& s) {
-  if (s == "inf" || s == "infinity") return unlimited;
+  if (s == "inf" || s == "infinity") return unlimited;  // "no limit", where a key allows it
   double x = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || std::isnan(x))
     throw std::invalid_argument(fmt::format("'{}' is not a number", s));
   return x;
 }
@@ -284,6 +285,19 @@ std::string to_yaml(const Scene& scene) {
     }
     out += fmt::format("  {}: {}\n", p.key.substr(colon + 1), p.yaml(scene));
   }
+  return out;
+}
+
+bool may_change_on_restart(std::string_view key) {
+  for (std::string_view prefix : {"Snapshots:", "Restarts:"})
+    if (key.substr(0, prefix.size()) == prefix) return true;
+  return key == "TimeIntegration:time_end" || key == "TimeIntegration:max_steps" || key == "Scheduler:threads";
+}
+
+std::vector<std::string> changed_parameters(const Scene& a, const Scene& b) {
+  std::vector<std::string> out;
+  for (const Param& p : table())
+    if (p.yaml(a) != p.yaml(b)) out.emplace_back(p.key);
   return out;
 }
 

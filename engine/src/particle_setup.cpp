@@ -77,15 +77,19 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   const Config::SPH& sph = c.sph;
   check(c.eos.gamma > 1, "EoS:gamma", c.eos.gamma, "> 1");
   check(sph.resolution_eta > 0, "SPH:resolution_eta", sph.resolution_eta, "> 0");
-  check(sph.h_tolerance > 0 && sph.h_tolerance < 0.1, "SPH:h_tolerance", sph.h_tolerance, "in (0, 0.1)");
+  // Below ~1e-12 the Newton step is round-off and the iteration cannot converge.
+  check(sph.h_tolerance >= 1e-12 && sph.h_tolerance < 0.1, "SPH:h_tolerance", sph.h_tolerance, "in [1e-12, 0.1)");
   check(sph.max_ghost_iterations >= 1, "SPH:max_ghost_iterations", sph.max_ghost_iterations, ">= 1");
   check(sph.h_max > 0, "SPH:h_max", sph.h_max, "> 0");
   check(sph.CFL_condition > 0 && sph.CFL_condition <= 1, "SPH:CFL_condition", sph.CFL_condition, "in (0, 1]");
   check(sph.max_volume_change > 1, "SPH:max_volume_change", sph.max_volume_change, "> 1");
-  check(sph.viscosity_alpha >= 0, "SPH:viscosity_alpha", sph.viscosity_alpha, ">= 0");
+  // alpha is of order one (Gadget-2 0.8, switches up to 2-3); far above, the viscous signal
+  // speed collapses the time step, which is a bad setting, not a numerical failure.
+  check(sph.viscosity_alpha >= 0 && sph.viscosity_alpha <= 10, "SPH:viscosity_alpha", sph.viscosity_alpha,
+        "in [0, 10]");
   check(sph.viscosity_alpha_min >= 0, "SPH:viscosity_alpha_min", sph.viscosity_alpha_min, ">= 0");
-  check(sph.viscosity_alpha_max >= sph.viscosity_alpha_min, "SPH:viscosity_alpha_max", sph.viscosity_alpha_max,
-        ">= SPH:viscosity_alpha_min");
+  check(sph.viscosity_alpha_max >= sph.viscosity_alpha_min && sph.viscosity_alpha_max <= 10, "SPH:viscosity_alpha_max",
+        sph.viscosity_alpha_max, ">= SPH:viscosity_alpha_min and <= 10");
   check(sph.viscosity_decay_length > 0, "SPH:viscosity_decay_length", sph.viscosity_decay_length, "> 0");
   check(sph.viscosity_beta >= 0, "SPH:viscosity_beta", sph.viscosity_beta, ">= 0");
   check(sph.conduction_alpha >= 0, "SPH:conduction_alpha", sph.conduction_alpha, ">= 0");

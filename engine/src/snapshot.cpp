@@ -18,11 +18,11 @@ void write_snapshot(const std::string& path, const SnapshotState& s) {
   h.dimension = s.dimension;
   h.box = s.box;
   h.time = s.time;
-  h.periodic = s.config.initial_conditions.periodic;
+  h.periodic = s.scene.config.initial_conditions.periodic;
   h.n = n;
   h.code_version = std::string(version());
   for (tasks::SchemeAttribute& a : s.solver.describe()) h.hydro_scheme.push_back({std::move(a.name), a.number, std::move(a.text)});
-  for (auto& [key, value] : parameter_values(Scene{s.config, {}, {}})) h.parameters.push_back({key, 0, value});
+  for (auto& [key, value] : parameter_values(s.scene)) h.parameters.push_back({key, 0, value});
   try {
     io::write_snapshot(path, h, fields);
   } catch (const io::OutputError& e) {

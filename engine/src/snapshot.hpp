@@ -12,7 +12,7 @@ namespace sphtask::detail {
 
 struct SnapshotState {
   const tasks::HydroSolver& solver;
-  const Config& config;
+  Scene scene;
   int dimension;
   std::array<double, 3> box;
   double time;

@@ -30,14 +30,29 @@ template <int D> std::vector<std::array<int, D>> self_and_half_shell() {
 template <int D>
 CellGrid<D>::CellGrid(const GridRegion& region, double min_width, std::size_t n, int particles_per_block)
     : region_(region), requested_width_(min_width), particles_per_block_(particles_per_block), n_particles_(n) {
+  // No more cells than max_cells(n): an h far too small (a poor first guess, a clump in a large
+  // box) must not ask for billions; the cells are then wider than needed, which is only slower.
+  auto count = [&](double w) {
+    double c = 1;
+    for (int d = 0; d < D; ++d) c *= std::max(1.0, std::floor(region.size[d] / w));
+    return c;
+  };
+  const double limit = static_cast<double>(max_cells(n));
+  double width = min_width;
+  if (!(count(width) <= limit)) {
+    double volume = 1;
+    for (int d = 0; d < D; ++d) volume *= region.size[d];
+    width = std::max(min_width, std::pow(volume / limit, 1.0 / D));
+    while (count(width) > limit) width *= 1.01;
+  }
   for (int d = 0; d < D; ++d) {
-    n_[d] = static_cast<int>(std::floor(region.size[d] / min_width));
-    if (n_[d] < 1 && region.periodic)
+    const double cells = std::floor(region.size[d] / width);
+    if (cells < 1 && region.periodic)
       throw std::invalid_argument("box size " + std::to_string(region.size[d]) + " in dimension " +
                                   std::to_string(d) + " is smaller than the kernel support plus drift margin " +
-                                  std::to_string(min_width) + "; the box must hold at least one cell");
-    n_[d] = std::max(n_[d], 1);
-    width_[d] = std::max(region.size[d] / n_[d], min_width);
+                                  std::to_string(width) + "; the box must hold at least one cell");
+    n_[d] = static_cast<int>(std::max(cells, 1.0));
+    width_[d] = std::max(region.size[d] / n_[d], width);
   }
   int cells = 1;
   for (int d = 0; d < D; ++d) cells *= n_[d];

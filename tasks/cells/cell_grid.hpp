@@ -44,11 +44,16 @@ struct GridRegion {
 // Cell-grid geometry. Dimensions beyond D are not gridded.
 template <int D> class CellGrid {
  public:
-  // Cells at least min_width wide; blocks of about particles_per_block particles for n particles.
-  // Throws std::invalid_argument if a periodic box is narrower than min_width in some dimension.
+  // Cells at least min_width wide, at most max_cells(n) of them; blocks of about
+  // particles_per_block particles for n particles. Throws std::invalid_argument if a periodic
+  // box is narrower than the cell width in some dimension.
   CellGrid(const GridRegion& region, double min_width, std::size_t n, int particles_per_block);
   CellGrid(const std::array<double, 3>& box, double min_width, std::size_t n, int particles_per_block)
       : CellGrid(GridRegion{{}, box, true}, min_width, n, particles_per_block) {}
+
+  // A grid holds at most one cell per particle (and at least 64): 20 times as many as a uniform
+  // gas needs (~22 particles per cell in 3D) and a bounded memory (~1 KiB per cell in 3D).
+  static constexpr std::size_t max_cells(std::size_t n) { return n > 64 ? n : 64; }
 
   const GridRegion& region() const { return region_; }
   double requested_width() const { return requested_width_; }

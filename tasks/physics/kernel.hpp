@@ -85,6 +85,15 @@ template <class K> constexpr double shape_at_zero() {
 // w_hat(0): a particle's contribution to its own sums.
 template <class K> constexpr double kernel_root = kernel_norm<K> * shape_at_zero<K>();
 
+// The neighbour number the smoothing length aims at: the particles (at uniform density) inside the
+// support H = gamma_K h = gamma_K eta (m/rho)^(1/D), i.e. the unit ball's volume times (gamma_K eta)^D.
+template <class K> inline double target_neighbours(double eta) {
+  constexpr double unit_ball = K::dim == 1 ? 2.0 : K::dim == 2 ? pi : 4.0 * pi / 3.0;
+  double g = 1;
+  for (int d = 0; d < K::dim; ++d) g *= K::gamma * eta;
+  return unit_ball * g;
+}
+
 struct KernelValue {
   double w;      // w_hat(u)
   double dw_du;  // d w_hat / du

@@ -6,7 +6,9 @@
 // refused with a message that names the difference.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -78,6 +80,41 @@ template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
   return out;
 }
 
+// A checkpoint's contents must make sense before anything runs on them: a damaged file would
+// otherwise crash a loop (cell ranges) or run on silently (IDs, values). Throws
+// std::invalid_argument naming the part and the particle.
+template <class S> void validate_restored(const SolverState<S>& st) {
+  const std::size_t n = st.p.size();
+  auto fail = [](const std::string& what) { throw std::invalid_argument("checkpoint: " + what + " (damaged?)"); };
+  st.p.for_each_field([&](const FieldInfo& info, std::span<const Column* const> cols) {
+    for (const Column* c : cols) {
+      if (c->size() != n && !(info.optional && c->empty()))
+        fail(fmt::format("particle field {} has {} values for {} particles", info.name, c->size(), n));
+      for (std::size_t i = 0; i < c->size(); ++i)
+        if (!std::isfinite((*c)[i])) fail(fmt::format("particle field {} is {} for particle {}", info.name, (*c)[i], i));
+    }
+  });
+  st.p.for_each_integer_field([&](std::string_view name, const auto& col) {
+    if (col.size() != n) fail(fmt::format("particle field {} has {} values for {} particles", name, col.size(), n));
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(st.p.m[i] > 0) || !(st.p.h[i] > 0)) fail(fmt::format("particle {} has mass {} and h {}", i, st.p.m[i], st.p.h[i]));
+    if (st.p.bin[i] < 0 || st.p.bin[i] > physics::max_bin || st.p.ti_begin[i] < 0)
+      fail(fmt::format("particle {} has time bin {} starting at tick {}", i, st.p.bin[i], st.p.ti_begin[i]));
+  }
+  std::vector<std::int64_t> ids = st.p.id;
+  std::sort(ids.begin(), ids.end());
+  if (const auto twin = std::adjacent_find(ids.begin(), ids.end()); twin != ids.end())
+    fail(fmt::format("particle ID {} appears twice", *twin));
+  const std::vector<std::uint32_t>& r = st.grid->ranges();
+  if (r.empty() || r.front() != 0 || r.back() != n || !std::is_sorted(r.begin(), r.end()))
+    fail("the cells' particle ranges do not cover the particles in order");
+  const TimeBins& c = st.clock;
+  if (!(c.tick > 0) || !std::isfinite(c.tick) || !std::isfinite(c.t0) || !std::isfinite(c.time) || c.ti_cur < 0 ||
+      c.ti_next < c.ti_cur)
+    fail("its time line is not valid");
+}
+
 // Restores into a solver state of the saved size, made from parameters that passed
 // check_checkpoint_header(); the caller builds the graph.
 template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint& s) {
@@ -94,6 +131,10 @@ template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint&
   if (saved.size() != 1 || st.p.size() != n || saved[0].particles != st.p.size())
     throw std::invalid_argument("checkpoint: the saved particles do not match its solver state");
   const SavedSolver& t = saved[0];
+  bool region_ok = std::isfinite(t.cell_width) && t.cell_width > 0 && t.block_particles >= 1;
+  for (int d = 0; d < D; ++d)
+    region_ok = region_ok && std::isfinite(t.region_lo[d]) && std::isfinite(t.region_size[d]) && t.region_size[d] > 0;
+  if (!region_ok) throw std::invalid_argument("checkpoint: its cell grid is not valid (damaged?)");
   st.clock = t.clock;
   st.h_cell_limit = t.h_cell_limit;
   st.graph_builds = t.graph_builds - 1;  // the caller's build of the graph counts again
@@ -106,6 +147,7 @@ template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint&
   restore_from(st.active_before, s, "solver/blocks_active");
   if (st.slots.size() != static_cast<std::size_t>(st.grid->num_blocks()) || st.active_before.size() != st.slots.size())
     throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
+  validate_restored(st);
   st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));

@@ -73,6 +73,17 @@ template <class S> [[noreturn]] void fail_slow(const SolverState<S>& st, std::in
                                  describe_neighbours(st, i)));
 }
 
+// Particles can move farther in one step than the cells of a periodic box can allow for.
+template <class S> [[noreturn]] void fail_drift(const SolverState<S>& st, double this_drift, double v_max, double dt,
+                                                double support) {
+  constexpr int D = SolverState<S>::D;
+  throw PhysicsError(fmt::format(
+      "step {}: particles can move {:.6g} in one step (|v| up to {:.6g}, dt {:.3e}), too far for the cells of this "
+      "periodic box (size {:.6g}; the kernel support is {:.6g}): a flow this fast needs a shorter step "
+      "(TimeIntegration:dt_max) or a larger box",
+      st.ctx.step, this_drift, v_max, dt, *std::min_element(st.prm.box.begin(), st.prm.box.begin() + D), support));
+}
+
 template <class S> [[noreturn]] void fail_capped(const SolverState<S>& st) {
   throw PhysicsError(fmt::format(
       "step {}: smoothing lengths keep outgrowing the cells (largest h {:.6g}); too few neighbours in the box?",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -19,6 +20,7 @@ struct Motion {
   double drifted = 0;     // the most any particle moved since the last sort
   double this_drift = 0;  // the most any particle can move in this step
   double support = 0;     // the largest kernel support
+  double v_max = 0, dt = 0;
 };
 
 template <class S> Motion motion(const SolverState<S>& st, double dt) {
@@ -29,7 +31,7 @@ template <class S> Motion motion(const SolverState<S>& st, double dt) {
     v_max = std::max(v_max, s.v_max);
     a_max = std::max(a_max, s.a_max);
   }
-  return {drifted, (v_max + 0.5 * a_max * dt) * dt, physics::kernel_gamma<typename S::Kernel> * h_max};
+  return {drifted, (v_max + 0.5 * a_max * dt) * dt, physics::kernel_gamma<typename S::Kernel> * h_max, v_max, dt};
 }
 
 // Room for h to grow 10% in the ghost before the cells would be too small.
@@ -43,6 +45,14 @@ template <class S> bool cells_could_halve(const SolverState<S>& st, double suppo
   for (int d = 0; d < SolverState<S>::D; ++d)
     if (std::floor(st.grid->region().size[d] / w) < 2 * st.grid->cells_per_dim()[d]) return false;
   return true;
+}
+
+// The widest cells a periodic box holds (one across its narrowest side); an open box has no limit.
+// Supports wider than that are capped there: a particle in near-vacuum keeps fewer neighbours
+// (reported), the run goes on.
+template <class S> double widest_cells(const SolverState<S>& st) {
+  if (!st.prm.periodic) return std::numeric_limits<double>::infinity();
+  return *std::min_element(st.prm.box.begin(), st.prm.box.begin() + SolverState<S>::D);
 }
 
 // Periodic: the box. Open: the particles' bounding box with a margin for them to move into.
@@ -70,6 +80,29 @@ template <class S> bool inside_region(const SolverState<S>& st) {
   return true;
 }
 
+// The IC's smoothing lengths are a first guess: values above four times the mean-spacing estimate
+// eta (V/N)^(1/D), or above what one cell of a periodic box can serve, are lowered to it (the h
+// iteration finds the real h from there; real ICs lie well inside: a density contrast of 64 is a
+// spacing ratio of 4 in 3D). Without it an h of the size of the box makes one cell and O(N^2) work.
+template <class S> void limit_initial_h(SolverState<S>& st) {
+  constexpr int D = SolverState<S>::D;
+  constexpr double gamma_K = physics::kernel_gamma<typename S::Kernel>;
+  double volume = 1, smallest = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < D; ++d) {
+    double extent = st.prm.box[d];
+    if (!st.prm.periodic) {
+      const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
+      extent = *hi - *lo;
+    }
+    volume *= extent;
+    smallest = std::min(smallest, st.prm.box[d]);
+  }
+  double cap = volume > 0 ? 4 * st.prm.eta * std::pow(volume / static_cast<double>(st.p.size()), 1.0 / D)
+                          : std::numeric_limits<double>::infinity();
+  if (st.prm.periodic) cap = std::min(cap, smallest / (gamma_K * st.prm.cell_margin));
+  for (double& h : st.p.h) h = std::min(h, cap);
+}
+
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
 template <class S> void sort_particles(SolverState<S>& st) {
   st.grid->sort(st.p);
@@ -85,17 +118,12 @@ template <class S> void sort_particles(SolverState<S>& st) {
   }
 }
 
-// New cells at least min_width wide, their blocks, and the particles sorted into them (the
-// caller builds the graph for them).
+// New cells at least min_width wide (at most widest_cells()), their blocks, and the particles
+// sorted into them (the caller builds the graph for them).
 template <class S> void regrid(SolverState<S>& st, double min_width) {
   constexpr int D = SolverState<S>::D;
-  try {
-    st.grid = std::make_unique<CellGrid<D>>(grid_region(st, min_width), min_width, st.p.size(), st.prm.block_particles);
-  } catch (const std::invalid_argument& e) {
-    const auto widest = std::max_element(st.p.h.begin(), st.p.h.end()) - st.p.h.begin();
-    throw PhysicsError(fmt::format("step {}: {}: {} has the largest smoothing length", st.ctx.step, e.what(),
-                                   describe_particle(st, widest)));
-  }
+  const double width = std::min(min_width, widest_cells(st));
+  st.grid = std::make_unique<CellGrid<D>>(grid_region(st, width), width, st.p.size(), st.prm.block_particles);
   st.slots.assign(st.grid->num_blocks(), BlockSlot{});
   st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
   st.neighbours.clear();

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,7 +84,6 @@ template <class S> std::vector<SchemeAttribute> describe(const SolverState<S>& s
   const HydroParams& prm = st.prm;
   const double g = physics::kernel_gamma<K>;
   const int D = SolverState<S>::D;
-  const double unit_ball = D == 1 ? 2.0 : D == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
   std::vector<SchemeAttribute> out;
   st.scheme.describe(out);
   const std::vector<SchemeAttribute> common = {
@@ -94,7 +92,7 @@ template <class S> std::vector<SchemeAttribute> describe(const SolverState<S>& s
        "SWIFT (Dehnen & Aly 2012): kernel support H = gamma_K h, h = eta (m/rho)^(1/D)"},
       {"Kernel gamma", g, ""},
       {"Kernel eta", prm.eta, ""},
-      {"Kernel target N_ngb", unit_ball * std::pow(g * prm.eta, D), ""},
+      {"Kernel target N_ngb", physics::target_neighbours<K>(prm.eta), ""},
       {"Smoothing length tolerance", prm.h_tolerance, ""},
       {"Max ghost iterations", static_cast<double>(prm.max_ghost_iterations), ""},
       {"Adiabatic index", prm.gamma, ""},

@@ -52,22 +52,24 @@ template <class S> class Solver final : public HydroSolver {
 
   StepReport initialise() override {
     StepContext& ctx = st_.ctx;
+    limit_initial_h(st_);
     double h_max = *std::max_element(st_.p.h.begin(), st_.p.h.end());
     for (int attempt = 0;; ++attempt) {
-      regrid(gamma_K * h_max * st_.prm.cell_margin);
+      const double width = gamma_K * h_max * st_.prm.cell_margin;
+      regrid(width);
       st_.clock.plan_to(ctx, st_.clock.time, /*sync=*/true);
       plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
       ctx.first_pass = true;
       st_.h_cell_limit = ctx.h_cell_limit = st_.grid->min_cell_width() / gamma_K;
       graph_->fire(false);
-      if (report().h_capped == 0) {
+      // Some h may want more than the cells allow: start again with wider cells (the thermal
+      // state is still the IC's), unless the cells already span a periodic box.
+      if (report().h_capped == 0 || width >= widest_cells(st_)) {
         st_.scheme.end_first_pass();
         ctx.first_pass = false;
         end_fire();
         return report();
       }
-      // Some h wanted more than the cells allow: start again with wider cells (the thermal
-      // state is still the IC's).
       if (attempt == 8) fail_capped(st_);
       h_max = 0;
       for (const BlockSlot& s : st_.slots) h_max = std::max(h_max, s.h_max);
@@ -76,6 +78,7 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   void prepare() override {
+    limit_initial_h(st_);
     regrid(gamma_K * *std::max_element(st_.p.h.begin(), st_.p.h.end()) * st_.prm.cell_margin);
   }
 
@@ -90,14 +93,18 @@ template <class S> class Solver final : public HydroSolver {
       sorted = true;
       // Particles change blocks: bring every block's predictions to now.
       for (int b = 0; b < st_.grid->num_blocks(); ++b) predict(st_, b, st_.clock.time, st_.h_cell_limit);
-      if (!fits(st_, m.support, m.this_drift) || cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_))
-        regrid(st_.prm.cell_margin * m.support + 2 * m.this_drift);
+      const double width = std::min(st_.prm.cell_margin * m.support + 2 * m.this_drift, widest_cells(st_));
+      const bool same_cells = st_.prm.periodic && width == st_.grid->requested_width();  // already spanning the box
+      if (!same_cells &&
+          (!fits(st_, m.support, m.this_drift) || cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_)))
+        regrid(width);
       else
         sort_particles(st_);
       drifted = 0;
     }
     plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
     st_.h_cell_limit = ctx.h_cell_limit = (st_.grid->min_cell_width() - 2 * (drifted + m.this_drift)) / gamma_K;
+    if (!(ctx.h_cell_limit > 0)) fail_drift(st_, m.this_drift, m.v_max, ctx.dt, m.support);
     graph_->fire(record);
     // Particles capped at the cell limit keep fewer neighbours than the target for this one step
     // (reported); their h now fills the cells, so the next step re-grids.

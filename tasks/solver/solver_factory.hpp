@@ -38,10 +38,26 @@ template <class Make> std::unique_ptr<HydroSolver> with_kernel(const HydroParams
   throw std::invalid_argument("unknown kernel");
 }
 
+// The neighbour number the parameters ask for must make sense for the kernel and the particles.
+template <class K> void check_neighbours(const HydroParams& params, std::size_t n) {
+  const double target = physics::target_neighbours<K>(params.eta);
+  if (!(target >= K::dim + 1))
+    throw std::invalid_argument(fmt::format(
+        "SPH:resolution_eta = {} gives {:.3g} neighbours with the {} kernel in {}D; a kernel needs at least {} "
+        "(the default 1.2348 gives {:.3g})",
+        params.eta, target, K::name, K::dim, K::dim + 1, physics::target_neighbours<K>(1.2348)));
+  if (!(target < static_cast<double>(n)))
+    throw std::invalid_argument(fmt::format(
+        "SPH:resolution_eta = {} asks for {:.3g} neighbours, but there are only {} particles (the default 1.2348 "
+        "asks for {:.3g})",
+        params.eta, target, n, physics::target_neighbours<K>(1.2348)));
+}
+
 template <template <class> class Scheme>
 std::unique_ptr<HydroSolver> make_solver(InitialParticles ip, const HydroParams& params) {
   return with_kernel(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
     Scheme<K>::check(params);
+    check_neighbours<K>(params, ip.m.size());
     // The initial arrays move in; only the other fields are allocated (no second copy).
     typename Scheme<K>::Store p;
     for (int d = 0; d < 3; ++d) {

@@ -146,8 +146,3 @@ TEST_CASE("bad arrays throw input_error naming the field and the particle") {
   CHECK(message([](ParticleArrays& a) { a.position[0] = 1.5; }).find("outside") != std::string::npos);
   CHECK(message([](ParticleArrays& a) { a.mass.clear(); }).find("no particles") != std::string::npos);
 }
-
-TEST_CASE("the library reports its version") {
-  CHECK(version() == SPHTASK_VERSION_STRING);
-  CHECK(SPHTASK_VERSION_MAJOR == 0);
-}

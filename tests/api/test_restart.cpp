@@ -95,6 +95,20 @@ TEST_CASE("a run continued from a checkpoint gives the uninterrupted run's snaps
   fs::remove_all(dir);
 }
 
+TEST_CASE("a stop asked for during the run's last step lets the run finish with its final snapshot") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_last_step";
+  fs::remove_all(dir);
+  Engine e = Engine::from_arrays(hot_spot(), config());
+  RunPlan p = plan(dir);
+  RunObserver stop_at_end;
+  stop_at_end.stop_requested = [&] { return e.time() >= p.t_end; };  // true only after the last step
+  const RunResult r = e.run(p, stop_at_end);
+  CHECK_FALSE(r.stopped);
+  CHECK(e.time() == p.t_end);
+  CHECK(fs::exists(dir / "out" / "snapshot_0003.hdf5"));  // t = 0, 0.01, 0.02 and the final 0.03
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a damaged or foreign checkpoint is an input error naming the file") {
   const fs::path dir = fs::temp_directory_path() / "sphtask_restart_bad";
   fs::create_directories(dir);

@@ -15,7 +15,7 @@ sphtask_cli_test(cli_bad_input bad_input.py)
 # The built-in Sod tube's snapshots: SWIFT datasets, units, Description, Time, no *.tmp; yt reads them.
 sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
 # t = 0 densities, smoothing lengths, pressures, energies vs SWIFT's snapshot of the same IC (1e-4).
-sphtask_cli_test(cli_swift_t0 swift_t0.py ${SPHTASK_SHARED_DATA})
+sphtask_cli_test(cli_swift_t0 swift_t0.py)
 # Sod at t = 0.1, 1D and 3D, two resolutions each: L1 bounds and convergence.
 sphtask_cli_test(cli_sod_convergence sod_convergence.py)
 # The second scheme through the same graph: density-energy SPH on the same tubes and bounds.
@@ -27,5 +27,11 @@ sphtask_cli_test(cli_time_bins time_bins.py)
 # --timeline / --dump-graph on a tiny Sod tube: one row per DOT node per step, t1 >= t0, threads in range,
 # every edge's order respected; tools/plot_timeline's critical path <= the step's span, PNG written.
 sphtask_cli_test(cli_timeline timeline.py)
+# Trying to break it (issue "Nothing lost, nothing silent"): tiny and huge h, clumps in large boxes,
+# checkpoint schedules, file-size limits, threads that cannot start, damaged checkpoints, replaced
+# results, two runs in one directory, restart semantics, output counts, fsync, input problems.
+sphtask_cli_test(cli_reliability reliability.py)
+# A full disk (a small tmpfs; skipped without root): exit 4, no temporary file, earlier files intact.
+sphtask_cli_test(cli_full_disk full_disk.py)
 # Restarts with real signals: exit code 5 and a checkpoint on SIGTERM, --restart bitwise equal, a second SIGINT ends at once.
 sphtask_cli_test(cli_restart restart.py)

@@ -1,16 +1,15 @@
 #!/usr/bin/python3
 """sphtask's t = 0 state of SWIFT's 3D Sod IC agrees with SWIFT's own t = 0 snapshot.
 
-usage: swift_t0.py SPHTASK_BIN SHARED_DATA
+usage: swift_t0.py SPHTASK_BIN [DATA]
 
-Runs `sphtask -i SHARED_DATA/swift-sod3d/sod3d_n160_ic.hdf5 --steps 0 -o TMP -q` and compares
-TMP/snapshot_0000.hdf5 with SHARED_DATA/swift-sod3d/swift_sod3d_n160_0000.hdf5 particle by
-particle (matched by ParticleIDs): Densities, SmoothingLengths, Pressures and InternalEnergies
+Runs `sphtask -i DATA/sod3d_n160_ic.hdf5 --steps 0 -o TMP -q` and compares TMP/snapshot_0000.hdf5
+with SWIFT's own t = 0 snapshot of that IC, DATA/swift_sod3d_n160_0000.hdf5 (DATA: default
+tests/data/swift-sod3d), particle by particle (matched by ParticleIDs): Densities, SmoothingLengths, Pressures and InternalEnergies
 must agree to 1e-4 relative for EVERY particle (SWIFT's README: "about 1e-4"; SWIFT stores them
 as float32, so ~1e-7 is the floor; measured 2.2e-6 / 4.0e-7 / 3.8e-6 / 1.9e-6 max). Coordinates must
 be equal. Entropies are reported, not asserted. (Velocities are not compared: SWIFT's t = 0
 snapshot holds velocities extrapolated by its first half kick, not the IC's zeros.)
-Exit 77 (skipped) when the shared data is absent.
 """
 import os
 import shutil
@@ -38,19 +37,18 @@ def read(path):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: swift_t0.py SPHTASK_BIN SHARED_DATA")
-    binary, shared = os.path.abspath(sys.argv[1]), sys.argv[2]
-    ic = os.path.join(shared, "swift-sod3d", "sod3d_n160_ic.hdf5")
-    ref = os.path.join(shared, "swift-sod3d", "swift_sod3d_n160_0000.hdf5")
-    if not (os.path.isfile(ic) and os.path.isfile(ref)):
-        print(f"swift_t0.py: SKIP: no SWIFT reference data under {shared}")
-        return 77
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: swift_t0.py SPHTASK_BIN [DATA]")
+    here = os.path.dirname(os.path.abspath(__file__))
+    binary = os.path.abspath(sys.argv[1])
+    data = sys.argv[2] if len(sys.argv) == 3 else os.path.join(here, "..", "data", "swift-sod3d")
+    ic = os.path.join(data, "sod3d_n160_ic.hdf5")
+    ref = os.path.join(data, "swift_sod3d_n160_0000.hdf5")
     tmp = tempfile.mkdtemp(prefix="sphtask_swift_t0_")
     try:
-        r = subprocess.run([binary, "-i", ic, "--steps", "0", "-o", tmp, "-q"],
+        r = subprocess.run([binary, "-i", ic, "--steps", "0", "-o", os.path.join(tmp, "out"), "-q"],
                            capture_output=True, text=True, timeout=60)
-        snap = os.path.join(tmp, "snapshot_0000.hdf5")
+        snap = os.path.join(tmp, "out", "snapshot_0000.hdf5")
         if r.returncode != 0 or not os.path.isfile(snap):
             print(f"swift_t0.py: FAIL: sphtask exit {r.returncode}: {r.stderr.strip()}")
             return 1

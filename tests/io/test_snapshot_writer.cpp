@@ -220,8 +220,9 @@ TEST_CASE("write_snapshot is atomic") {
   }
 }
 
-// yt 4.1.4's SWIFT frontend must open our snapshots; skipped where /usr/bin/python3 lacks yt.
-TEST_CASE("yt reads the snapshot" * doctest::skip(!fs::exists("/usr/bin/python3"))) {
+// yt 4.1.4's SWIFT frontend must open our snapshots (tools/bootstrap installs python3-yt: a
+// machine without it fails here rather than passing untested).
+TEST_CASE("yt reads the snapshot") {
   const TempDir dir;
   const std::string path = dir.file("snap.hdf5");
   const Particles p(500);
@@ -241,7 +242,7 @@ TEST_CASE("yt reads the snapshot" * doctest::skip(!fs::exists("/usr/bin/python3"
   const int status = std::system(("/usr/bin/python3 " + dir.file("check.py") + " " + path + " > " +
                                   out + " 2> " + dir.file("err.txt"))
                                      .c_str());
-  if (WEXITSTATUS(status) == 77) return;  // no yt here
+  REQUIRE_MESSAGE(WEXITSTATUS(status) != 77, "yt is not installed for /usr/bin/python3 (apt-get install python3-yt)");
   std::ifstream err(dir.file("err.txt"));
   const std::string errors((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   REQUIRE_MESSAGE(status == 0, errors);

@@ -171,11 +171,6 @@ void expect_input_error(const TestIc& ic, const std::string& name,
     CHECK_MESSAGE(message.find(part) != std::string::npos, "missing: ", part);
 }
 
-std::string swift_data_dir() {
-  const char* root = std::getenv("SPHTASK_SHARED_DATA");
-  if (root == nullptr) return "";
-  const fs::path dir = fs::path(root) / "swift-sod3d";
-  return fs::exists(dir / "sod3d_n160_ic.hdf5") ? dir.string() : "";
-}
+std::string swift_data_dir() { return SPHTASK_TEST_DATA "/swift-sod3d"; }
 
 }  // namespace sphtask::test

@@ -66,7 +66,7 @@ std::string read_ic_error(const std::string& path);
 void expect_input_error(const TestIc& ic, const std::string& name,
                         std::initializer_list<std::string> parts);
 
-// The SWIFT reference data directory (SPHTASK_SHARED_DATA/swift-sod3d), or "" without it.
+// The SWIFT reference data directory (tests/data/swift-sod3d).
 std::string swift_data_dir();
 
 }  // namespace sphtask::test

@@ -1,5 +1,5 @@
-// The files of a real SWIFT run (../shared/data/swift-sod3d): its IC (singular names) and its
-// snapshot (plural names, 7-entry attributes, 1-element arrays). Skipped without the data.
+// The files of a real SWIFT run (tests/data/swift-sod3d): its IC (singular names) and its
+// snapshot (plural names, 7-entry attributes, 1-element arrays).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -40,7 +40,7 @@ std::vector<std::size_t> by_id(const InitialConditions& ic) {
 
 }  // namespace
 
-TEST_SUITE("SWIFT files" * doctest::skip(kData.empty())) {
+TEST_SUITE("SWIFT files") {
   TEST_CASE("SWIFT's IC reads (singular names)") {
     check_sod3d(read_ic(kData + "/sod3d_n160_ic.hdf5"));
   }
@@ -101,7 +101,7 @@ TEST_SUITE("SWIFT files" * doctest::skip(kData.empty())) {
     const std::string cut = dir.file("t.hdf5");
     fs::copy_file(kData + "/sod3d_n160_ic.hdf5", cut);
     fs::permissions(cut, fs::perms::owner_write, fs::perm_options::add);
-    fs::resize_file(cut, 100000);
+    fs::resize_file(cut, fs::file_size(cut) / 2);
     CHECK(sphtask::test::read_ic_error(cut).find("t.hdf5: HDF5 file is truncated or corrupt") !=
           std::string::npos);
   }

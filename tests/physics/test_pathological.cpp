@@ -2,6 +2,7 @@
 // crashes or hangs (each case is bounded by a step count).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -77,16 +78,28 @@ TEST_CASE("particles piling up in a corner") {
   CHECK(r.empty());
 }
 
-TEST_CASE("a particle whose h is near the cell size: one particle far from a clump") {
+TEST_CASE("one particle far from a clump reaches its neighbours with a support close to the box size") {
   ParticleArrays a = lattice(8, 0.1, 0.3);
-  a.position.insert(a.position.end(), {0.8, 0.8, 0.8});  // alone: its h grows to reach the clump
+  a.position.insert(a.position.end(), {0.8, 0.8, 0.8});  // alone: its h grows towards the clump
   a.velocity.insert(a.velocity.end(), {0.0, 0.0, 0.0});
   a.mass.push_back(a.mass.front());
   a.internal_energy.push_back(1.5);
-  const std::string r = run(a, 10);
-  MESSAGE("isolated particle: ", r.empty() ? "ran 10 steps" : r);
-  // Either it runs (h found within the box) or it stops, naming the particle.
-  CHECK((r.empty() || r.find("particle ID 513") != std::string::npos));
+  Config c;
+  c.scheduler.threads = 2;
+  Engine e = Engine::from_arrays(a, c);
+  for (int s = 0; s < 10; ++s) e.step();
+  const auto ids = e.ids();
+  const std::size_t alone = std::find(ids.begin(), ids.end(), 513) - ids.begin();
+  REQUIRE(alone < ids.size());
+  const double h = e.field("h").data[0][alone], wcount = e.field("wcount").data[0][alone];
+  const double neighbours = (4 * std::numbers::pi / 3) * std::pow(1.825742, 3) * wcount * h * h * h;
+  MESSAGE("isolated particle after 10 steps: h ", h, ", ", neighbours, " neighbours");
+  // The clump is ~0.5 away through the periodic images: the support (gamma_K h) reaches past it,
+  // within the unit box (cells of one box across), and holds the target's 48 (eta 1.2348) to the
+  // h iteration's tolerance 1e-4 (a relative error 3e-4 in the neighbour number).
+  CHECK(1.825742 * h > 0.5);
+  CHECK(1.825742 * h <= 1.0);
+  CHECK(neighbours == doctest::Approx((4 * std::numbers::pi / 3) * std::pow(1.825742 * 1.2348, 3)).epsilon(1e-3));
 }
 
 TEST_CASE("all particles at one point stop with a message naming a particle") {

@@ -134,7 +134,7 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
     tasks::pair_task_loop(force<K, true, Conduction>(p, conduction_alpha), grid, bounds, task, false);
   const std::array<double, 3> images = open ? std::array<double, 3>{} : box;
   const auto rho = test::density_brute<K>(p, images);
-  const auto force = test::force_brute<K, Conduction>(p, images, physics::ViscosityParams{3.0}, conduction_alpha);
+  const auto force = test::force_brute<K, Conduction>(p, images, 3.0, conduction_alpha);
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     REQUIRE(close(p.rho[i], rho[i].rho));

@@ -79,7 +79,7 @@ template <int D> void graph_equals_brute_force() {
   const test::Store q = test::particles_of(*solver);
   using K = physics::CubicSpline<D>;
   const auto sums = test::density_brute<K>(q, box);
-  const auto force = test::force_brute<K>(q, box, prm.viscosity_params);
+  const auto force = test::force_brute<K>(q, box, prm.viscosity_params.beta);
   for (std::size_t i = 0; i < q.size(); ++i) {
     const auto s = physics::end_density<K>(sums[i], q.m[i], q.h[i]);
     REQUIRE(q.rho[i] == doctest::Approx(s.rho).epsilon(1e-11));

@@ -174,21 +174,28 @@ struct GraphStructure {
 };
 
 // What a run does: TimeIntegration:time_end and max_steps, and the Snapshots section.
+// A run holds a lock on its output directory (OUT/.sphtask.lock, which names the run): a second run
+// into the same directory is refused while the first runs.
 struct RunPlan {
   double t_end = unlimited;
-  std::int64_t max_steps = -1;          // -1: no limit
-  double snapshot_dt = 0;               // 0: no snapshots between the first and the last
+  std::int64_t max_steps = -1;          // -1: no limit; counted from the run's first step
+  double snapshot_dt = 0;               // 0: no snapshots between the first and the last; at most
+                                        // max_snapshots between them
   std::vector<double> snapshot_times;   // explicit output times (with or instead of snapshot_dt)
   std::string output_dir = "output";
-  std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; run() first removes the files
-                                        // of that pattern an earlier run left in output_dir
-  // Restarts: a checkpoint every checkpoint_dt of simulation time and/or every checkpoint_hours of
-  // wall-clock time (0: never), in checkpoint_dir (default output_dir/restart), keeping the two newest;
-  // a new run (not one continued from a checkpoint) first removes the checkpoints left there.
+  std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; a new run replaces the files of
+                                        // that pattern (and BASENAME_failed.hdf5) an earlier run left,
+                                        // once its own first snapshot is written
+  // Restarts: a checkpoint every checkpoint_dt of simulation time (at start + k dt) and/or every
+  // checkpoint_hours of wall-clock time (0: never), and one at the end of the run, so that it can
+  // be extended; in checkpoint_dir (default output_dir/restart), keeping the two newest. A new run
+  // (not one continued from a checkpoint) replaces the checkpoints left there.
   double checkpoint_dt = 0;
   double checkpoint_hours = 0;
   std::string checkpoint_dir;
 };
+
+inline constexpr std::int64_t max_snapshots = 100000;  // a plan asking for more is refused
 
 struct RunResult {
   bool stopped = false;                 // stop_requested() ended the run early
@@ -217,9 +224,18 @@ struct RunObserver {
   std::function<void(const StepInfo&)> on_step;
   std::function<void(const std::string& path, double time)> on_snapshot;
   std::function<void(const std::string& path, double time)> on_checkpoint;
-  // Polled after every step: true finishes the step, writes a checkpoint and returns (e.g. on SIGTERM).
+  // Polled after every step: true finishes the step, writes a checkpoint and returns (e.g. on
+  // SIGTERM). A request during the run's last step is ignored: the run finishes.
   std::function<bool()> stop_requested;
+  // Something the user should know that is not an error (many snapshots ahead, say).
+  std::function<void(const std::string& message)> on_notice;
 };
+
+// Restarts: the parameters a continued run may change (the end, the outputs, the checkpoints, the
+// threads); the others are the checkpoint's physics and numerics.
+SPHTASK_API bool may_change_on_restart(std::string_view key);
+// The "Section:key" parameters whose values differ between two scenes.
+SPHTASK_API std::vector<std::string> changed_parameters(const Scene& a, const Scene& b);
 
 class SPHTASK_API Engine {
  public:
@@ -230,6 +246,8 @@ class SPHTASK_API Engine {
   static Engine from_checkpoint(const std::string& path, RunPlan* plan = nullptr, int threads = -1);
   // The newest complete checkpoint in a directory ("" if there is none).
   static std::string newest_checkpoint(const std::string& dir);
+  // The checkpoints in a directory, newest first.
+  static std::vector<std::string> checkpoints(const std::string& dir);
   ~Engine();
   Engine(Engine&&) noexcept;
   Engine& operator=(Engine&&) noexcept;
@@ -238,6 +256,10 @@ class SPHTASK_API Engine {
   std::size_t size() const;
   double time() const;
   std::int64_t steps() const;
+  std::int64_t steps_in_run() const;  // steps since the run in progress (or continued) began
+  // What the user should know about the input that is not an error (particles of types the
+  // engine does not evolve, say).
+  const std::vector<std::string>& notices() const;
   double next_dt() const;  // the step the time-step criteria allow now
 
   // One step, shortened so that time does not pass t_limit.
