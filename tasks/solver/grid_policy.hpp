@@ -80,10 +80,11 @@ template <class S> bool inside_region(const SolverState<S>& st) {
   return true;
 }
 
-// The IC's smoothing lengths are a first guess: values above four times the mean-spacing estimate
-// eta (V/N)^(1/D), or above what one cell of a periodic box can serve, are lowered to it (the h
-// iteration finds the real h from there; real ICs lie well inside: a density contrast of 64 is a
-// spacing ratio of 4 in 3D). Without it an h of the size of the box makes one cell and O(N^2) work.
+// The IC's smoothing lengths are a first guess: values above the h of a region 1000 times less
+// dense than the mean, eta (1000 V/N)^(1/D), or above what one cell of a periodic box can serve, are
+// lowered to it (the h iteration finds the real h from there; the test problems lie well inside:
+// the 1D Sod tube's sparse side is 1.8 times less dense than the mean). Without it an h of the size
+// of the box makes one cell and O(N^2) work.
 template <class S> void limit_initial_h(SolverState<S>& st) {
   constexpr int D = SolverState<S>::D;
   constexpr double gamma_K = physics::kernel_gamma<typename S::Kernel>;
@@ -97,7 +98,7 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
     volume *= extent;
     smallest = std::min(smallest, st.prm.box[d]);
   }
-  double cap = volume > 0 ? 4 * st.prm.eta * std::pow(volume / static_cast<double>(st.p.size()), 1.0 / D)
+  double cap = volume > 0 ? st.prm.eta * std::pow(1000 * volume / static_cast<double>(st.p.size()), 1.0 / D)
                           : std::numeric_limits<double>::infinity();
   if (st.prm.periodic) cap = std::min(cap, smallest / (gamma_K * st.prm.cell_margin));
   for (double& h : st.p.h) h = std::min(h, cap);
