@@ -40,7 +40,8 @@ if(SPHTASK_NATIVE)
   target_compile_options(sphtask_flags INTERFACE -march=native)
 endif()
 if(SPHTASK_SANITIZE)
-  target_compile_options(sphtask_flags INTERFACE -fsanitize=${SPHTASK_SANITIZE} -fno-omit-frame-pointer -g)
+  # -O1, as the sanitizers advise: their builds compile in half the time of -O2 and check the same.
+  target_compile_options(sphtask_flags INTERFACE -fsanitize=${SPHTASK_SANITIZE} -fno-omit-frame-pointer -g -O1)
   target_link_options(sphtask_flags INTERFACE -fsanitize=${SPHTASK_SANITIZE})
 endif()
 # The repository root is the include root: "tasks/grid.hpp", "io/ic_reader.hpp".

@@ -176,7 +176,7 @@ template <class S> class Solver final : public HydroSolver {
       else if (loop.shape == pairs)
         body = [this, k](int t) {
           if (task_active(t))
-            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.ctx.bins, st_.limiter());
+            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.limiter());
         };
       else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
         body = [this, k](int b) {
@@ -200,12 +200,12 @@ template <class S> class Solver final : public HydroSolver {
   void density(int t) {
     if (!task_active(t)) return;
     const PairTask<D>& task = st_.grid->pair_tasks()[t];
-    auto run = [&]<bool Curl, bool Bins>() {
-      pair_task_loop(DensityInteraction<K, true, Curl, Bins>(st_.p), *st_.grid, st_.bounds, task, Bins);
+    // With one shared step every particle is active: the loops with time bins serve both (one
+    // instantiation less of every loop, which halves their compile time).
+    auto run = [&]<bool Curl>() {
+      pair_task_loop(DensityInteraction<K, true, Curl, true>(st_.p), *st_.grid, st_.bounds, task, true);
     };
-    const bool curl = st_.scheme.needs_curl();
-    if (st_.ctx.bins) curl ? run.template operator()<true, true>() : run.template operator()<false, true>();
-    else curl ? run.template operator()<true, false>() : run.template operator()<false, false>();
+    st_.scheme.needs_curl() ? run.template operator()<true>() : run.template operator()<false>();
   }
 
   void ghost(int b) {

@@ -2,12 +2,19 @@
 # which has numpy, h5py, scipy and yt). Each takes the sphtask binary as its first argument; exit 77
 # means skipped (e.g. the shared SWIFT data is absent). Run them with `ctest -L cli`.
 set(SPHTASK_CLI_PYTHON /usr/bin/python3)
+if(SPHTASK_SANITIZE)
+  set(SPHTASK_CLI_TIMEOUT 900)
+else()
+  set(SPHTASK_CLI_TIMEOUT 120)
+endif()
 
 # sphtask_cli_test(<name> <script> [args...])
 function(sphtask_cli_test name script)
   add_test(NAME ${name}
            COMMAND ${SPHTASK_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:sphtask> ${ARGN})
-  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 120)
+  # Sanitizer builds run 5-10 times slower: their timeout keeps the same (3x or more) headroom.
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT ${SPHTASK_CLI_TIMEOUT}
+                       ENVIRONMENT "SPHTASK_SANITIZER=${SPHTASK_SANITIZE}")
 endfunction()
 
 # Bad ICs and options: exit 2, one "sphtask: error:" line naming file, dataset and particle, no output.

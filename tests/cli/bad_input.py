@@ -29,6 +29,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "ics"))
 from swift_ic import write_ic  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 TIMEOUT = 30
 BAD = 17            # the particle that is broken in the per-particle cases
 NOISE = re.compile(r"Traceback|HDF5-DIAG|#\d{3}:|H5[A-Z]\w*\(\)|terminate called|Segmentation|Aborted")
@@ -222,7 +225,7 @@ def run_case(binary, tmp, base, case):
         args = [binary, *params, "-i", path, "--steps", "1", "-o", out, "-q"] + extra
     problems = []
     try:
-        r = subprocess.run(args, capture_output=True, text=True, errors="replace", timeout=TIMEOUT)
+        r = subprocess.run(args, capture_output=True, text=True, errors="replace", timeout=budget.seconds(TIMEOUT))
         code, stdout, stderr = r.returncode, r.stdout, r.stderr
     except subprocess.TimeoutExpired as e:
         code, stdout, stderr = "timeout", e.stdout or "", e.stderr or ""
@@ -265,7 +268,7 @@ def main():
         write_base(base)
         # The valid file itself must run, so that the failures below are about the breakage only.
         r = subprocess.run([binary, "-i", base, "--steps", "1", "-o", os.path.join(tmp, "ok"), "-q"],
-                           capture_output=True, text=True, timeout=TIMEOUT)
+                           capture_output=True, text=True, timeout=budget.seconds(TIMEOUT))
         if r.returncode != 0 or not os.path.isfile(os.path.join(tmp, "ok", "snapshot_0001.hdf5")):
             print(f"bad_input.py: the valid base IC fails: exit {r.returncode}: {r.stderr.strip()}")
             return 1

@@ -16,6 +16,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 
 def main():
     if len(sys.argv) != 2:
@@ -31,7 +34,7 @@ def main():
         out = os.path.join(mnt, "out")
         # snapshot_0000 (~265 KB) fits; with 1 MiB of margin asked for per file, snapshot_0001 does not
         r = subprocess.run([binary, "--default-res", "8", "--snapshot-dt", "0.02", "-q", "-o", out],
-                           capture_output=True, text=True, timeout=60)
+                           capture_output=True, text=True, timeout=budget.seconds(60))
         line = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
         print(f"full disk, snapshots: exit {r.returncode}: {line}")
         if r.returncode != 4 or "disk is full" not in line:
@@ -53,7 +56,7 @@ def main():
             free = shutil.disk_usage(mnt).free
             f.write(b"\0" * max(free - 100 * 1024, 0))
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=budget.seconds(60))
         line = err.strip().splitlines()[-1] if err.strip() else ""
         print(f"full disk, SIGTERM checkpoint: exit {p.returncode}: {line}")
         if p.returncode != 4 or "disk is full" not in line:

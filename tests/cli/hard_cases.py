@@ -24,10 +24,17 @@ global_time_step 0, max_bin_difference 2); the figures with global steps are giv
           over 0.05 < r < 0.9 r_shock) within 10% of 16; the central density (wall heating) printed.
           Measured: plateau 14.57 = 0.911 of 16 (global steps 14.60), centre 7.73; the margin to the
           10% bound is small at this resolution (res 24: 0.883, res 64 is SWIFT's 128^2).
-  square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme): L1_P_rel, f_out (dense
-          particles outside the square) and corner_gap (in dense spacings) below ~1.25 x measured.
-  gresho  res 48 (2,304 particles), t = 1, gresho.yml: L1 v_phi below ~1.25 x measured, with the
-          Gadget-2 scheme and with density-energy SPH (SPH:scheme density_energy: measured 0.1978).
+  square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme):
+          L1_P_rel < 2 x SWIFT's Gadget-2 figure (0.036): ours is 1.75 x SWIFT's with the same scheme
+            (0.0632; an open difference); a contact with runaway surface tension is far above;
+          f_out (dense particles outside the square) below the outermost layer's share of the dense
+            particles, 4 (k - 1) / k^2 for a k x k square (k = 32: 0.121): the contact moved by less than
+            one spacing (measured 0.1016);
+          corner_gap (in dense spacings) below that of the inscribed circle, (sqrt 2 - 1) k / 2 (6.63):
+            the square has not become a disc (measured 4.92).
+  gresho  res 64 (4,096 particles), t = 1, gresho.yml: L1 v_phi within 10% of SWIFT's Gadget-2 figure
+          at this resolution (0.19), with the Gadget-2 scheme and with density-energy SPH
+          (SPH:scheme density_energy).
   kh      res 64 (3,083 particles): kh_modern.yml to t = 2 (snapshots every 0.05) runs, and the
           growth rate fitted over 0.1 <= t <= 0.5 is within a factor 3 of linear theory (5.92);
           kh.yml (Gadget-2 scheme) to t = 1 runs without error (its fitted rate is printed).
@@ -50,11 +57,13 @@ SCENES = os.path.join(TOOLS, "scenes")
 sys.path.insert(0, TOOLS)
 import score  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 THREADS = "2"
-# bounds: ~1.25 x the values measured (sphtask 0.1.0) in the comments
-# square: measured 0.0632, 0.1016, 4.919 (global steps 0.06296, 0.09375, 5.084)
-SQUARE_BOUNDS = {"L1_P_rel": 0.079, "f_out": 0.127, "corner_gap": 6.4}
-GRESHO_BOUND = 0.253  # measured 0.2021 (global steps 0.1826)
+# bounds from SWIFT's figures and from the square's geometry (see the docstring)
+SWIFT_SQUARE_L1_P, SWIFT_GRESHO_64 = 0.036, 0.19
+GRESHO_BOUND = 1.1 * SWIFT_GRESHO_64
 KH_SIGMA = score.KH_SIGMA
 
 
@@ -68,6 +77,7 @@ class Case:
         return path
 
     def call(self, cmd, timeout=100):
+        timeout = budget.seconds(timeout)
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         if r.returncode != 0:
             raise RuntimeError(f"{os.path.basename(cmd[1] if cmd[0] == sys.executable else cmd[0])} exit "
@@ -132,17 +142,19 @@ def square(c):
     files, wall = c.run("square", ic, "square")
     r = score.score_square(score.read_snapshot(files[-1]))
     c.lines.append(f"square res 64 (N {r['n']}), t = {r['t']:g}, Gadget-2 scheme: {wall:.1f} s")
-    for k, b in SQUARE_BOUNDS.items():
-        c.check(r[k] < b, f"{k} = {r[k]:.5g} < {b}")
+    k = round(r["n_dense"] ** 0.5)  # the dense square is k x k particles
+    bounds = {"L1_P_rel": 2 * SWIFT_SQUARE_L1_P, "f_out": 4 * (k - 1) / k ** 2, "corner_gap": (2 ** 0.5 - 1) * k / 2}
+    for key, b in bounds.items():
+        c.check(r[key] < b, f"{key} = {r[key]:.5g} < {b:.4g}")
 
 
 def gresho(c):
-    ic = c.ic("gresho", "make_gresho.py", "--res", "48")
+    ic = c.ic("gresho", "make_gresho.py", "--res", "64")
     for scheme in ("gadget2", "density_energy"):
         files, wall = c.run("gresho", ic, "gresho_" + scheme, f"SPH:scheme={scheme}")
         r = score.score_gresho(score.read_snapshot(files[-1]))
-        c.lines.append(f"gresho res 48 (N {r['N']}), t = {r['t']:g}, {scheme}: {wall:.1f} s")
-        c.check(r["L1_vphi"] < GRESHO_BOUND, f"L1 v_phi = {r['L1_vphi']:.5g} < {GRESHO_BOUND} "
+        c.lines.append(f"gresho res 64 (N {r['N']}), t = {r['t']:g}, {scheme}: {wall:.1f} s")
+        c.check(r["L1_vphi"] < GRESHO_BOUND, f"L1 v_phi = {r['L1_vphi']:.5g} < {GRESHO_BOUND:.4g} "
                                              f"(peak {r['vphi_peak']:.3f} at r = {r['r_peak']:.2f})")
 
 

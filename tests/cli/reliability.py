@@ -21,6 +21,9 @@ import time
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.normpath(os.path.join(HERE, "..", "..", "tools"))
 BIN = None
@@ -31,6 +34,7 @@ ROWS, PROBLEMS = [], []
 
 def sphtask(*args, timeout=60, limits=None, input_=None):
     """(exit code, stderr's last line) of one run."""
+    timeout = budget.seconds(timeout)
     def pre():
         for what, value in (limits or {}).items():
             resource.setrlimit(what, (value, value))
@@ -113,12 +117,12 @@ def item2():
     sphtask("--default-res", 8, "--t-end", "0.04", "--checkpoint-dt", "0.01", "-q", "-o", out)
     try:
         code, msg, _ = sphtask("--restart", os.path.join(out, "restart"), "--checkpoint-dt", "0", "--t-end", "0.06",
-                               "-q", timeout=30)
+                               "-q", timeout=budget.seconds(30))
     except subprocess.TimeoutExpired:
         code, msg = -1, "hung (killed after 30 s)"
     case("2", "--restart --checkpoint-dt 0 (off)", code, msg, 0)
     code, msg, _ = sphtask("--default-res", 8, "--checkpoint-dt", "1e-300", "-q", "-o", os.path.join(TMP, "out_ck2"),
-                           timeout=30)
+                           timeout=budget.seconds(30))
     case("2", "--checkpoint-dt 1e-300", code, msg, 2, "Restarts:delta_time")
 
 
@@ -145,6 +149,10 @@ def item3():
 # ---- 4: threads that cannot start -----------------------------------------------------------------
 
 def item4():
+    if os.environ.get("SPHTASK_SANITIZER"):
+        # A sanitizer's shadow memory alone needs more address space than the limit tested.
+        ROWS.append(("4", "-t 1000 under a 2 GiB address-space limit", "-", "not run under a sanitizer"))
+        return
     code, msg, _ = sphtask("--default-res", 8, "-t", "1000", "-q", "-o", os.path.join(TMP, "out_t1000"),
                            limits={resource.RLIMIT_AS: 2 << 30})
     case("4", "-t 1000 under a 2 GiB address-space limit", code, msg, 2, "cannot start 1000 threads")
@@ -299,8 +307,10 @@ def item11():
             PROBLEMS.append("11: strace is not installed (tools/bootstrap installs it)")
         return
     out = os.path.join(TMP, "out_sync")
+    # (LeakSanitizer cannot run under ptrace.)
+    env = dict(os.environ, ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0")
     r = subprocess.run(["strace", "-f", "-e", "trace=fsync,rename,openat", BIN, "--default-res", "8", "--steps", "1",
-                        "-q", "-o", out], capture_output=True, text=True, timeout=60)
+                        "-q", "-o", out], capture_output=True, text=True, timeout=budget.seconds(60), env=env)
     trace = r.stderr
     i_rename = trace.find('snapshot_0000.hdf5.tmp", "')
     i_sync = trace.rfind("fsync(", 0, i_rename)

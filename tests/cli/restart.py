@@ -23,6 +23,9 @@ import time
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 ARGS = ["--default-res", "20", "--t-end", "0.08", "--snapshot-dt", "0.02", "-q"]
 
 
@@ -44,13 +47,13 @@ def main():
     failures = []
     try:
         whole, split = os.path.join(tmp, "whole"), os.path.join(tmp, "split")
-        subprocess.run([sph, *ARGS, "-o", whole, "-t", "2"], check=True, timeout=300)
+        subprocess.run([sph, *ARGS, "-o", whole, "-t", "2"], check=True, timeout=budget.seconds(300))
 
         # Interrupted once: a checkpoint, exit code 5, then --restart finishes the run.
         proc = subprocess.Popen([sph, *ARGS, "-o", split, "-t", "2"], stderr=subprocess.PIPE, text=True)
         time.sleep(1.0)
         proc.send_signal(signal.SIGTERM)
-        _, err = proc.communicate(timeout=120)
+        _, err = proc.communicate(timeout=budget.seconds(120))
         if proc.returncode != 5:
             failures.append(f"SIGTERM: exit code {proc.returncode}, expected 5 ({err.strip()})")
         elif "--restart" not in err or len(err.strip().splitlines()) != 1:
@@ -63,7 +66,7 @@ def main():
             failures.append("no checkpoint after SIGTERM")
         else:
             res = subprocess.run([sph, "--restart", restart_dir, "-t", "1", "-q"], capture_output=True, text=True,
-                                 timeout=300)
+                                 timeout=budget.seconds(300))
             if res.returncode != 0:
                 failures.append(f"--restart: exit code {res.returncode}: {res.stderr.strip()}")
             if snapshots(whole) != snapshots(split):
@@ -82,7 +85,7 @@ def main():
         proc.send_signal(signal.SIGINT)
         time.sleep(0.01)  # two signals sent at once would arrive as one
         proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=60)
+        proc.wait(timeout=budget.seconds(60))
         if proc.returncode != -signal.SIGINT:
             failures.append(f"two SIGINTs: exit code {proc.returncode}, expected -{int(signal.SIGINT)}")
         print(f"two SIGINTs: exit code {proc.returncode}")

@@ -24,6 +24,9 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CHECK_YT = os.path.join(HERE, "..", "python", "check_yt.py")
 GAMMA = 5.0 / 3.0
@@ -101,7 +104,7 @@ def main():
     try:
         out = os.path.join(tmp, "run")
         args = [binary, "--default-res", "8", "--steps", "3", "-o", out, "-q", "-t", "2"]
-        r = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        r = subprocess.run(args, capture_output=True, text=True, timeout=budget.seconds(60))
         if r.returncode != 0:
             print(f"snapshot_yt.py: FAIL: sphtask exit {r.returncode}: {r.stderr.strip()}")
             return 1
@@ -116,7 +119,7 @@ def main():
 
         # The time after step 3, from a verbose run of the same thing (same result: deterministic).
         v = subprocess.run(args[:-4] + [os.path.join(tmp, "verbose"), "-t", "2"],
-                           capture_output=True, text=True, timeout=60)
+                           capture_output=True, text=True, timeout=budget.seconds(60))
         m = re.search(r"^step\s+3\s+t\s+(\S+)", v.stdout, re.M)
         if v.returncode != 0 or not m:
             print(f"snapshot_yt.py: FAIL: verbose run: exit {v.returncode}, no 'step 3' line")
@@ -133,7 +136,7 @@ def main():
         if leftovers:
             problems.append(f"temporary files left: {leftovers}")
 
-        y = subprocess.run([sys.executable, CHECK_YT, last], capture_output=True, text=True, timeout=120)
+        y = subprocess.run([sys.executable, CHECK_YT, last], capture_output=True, text=True, timeout=budget.seconds(120))
         print(y.stdout.strip().replace(tmp, "TMP"))
         if y.returncode != 0 or not y.stdout.startswith("OK"):
             problems.append(f"check_yt.py exit {y.returncode}: {(y.stdout + y.stderr).strip()[-400:]}")

@@ -1,26 +1,24 @@
 #!/usr/bin/python3
-"""Sod shock tubes at t = 0.1 in 1D and 3D at two resolutions: L1 errors below bounds, falling with N.
+"""Sod shock tubes at t = 0.1 in 1D and 3D: L1 errors against the exact Riemann solution, anchored
+to SWIFT's figures for the same tubes, and their convergence in 1D.
 
 usage: sod_convergence.py SPHTASK_BIN [SCHEME]
 
-SCHEME (SPH:scheme, default gadget2): the same runs and bounds for another registered scheme
-(density_energy measures within 1% of gadget2 on these tubes: 1D res 64 0.002986, res 128 0.001510;
-3D res 8 0.02601, res 12 0.02537).
-
 For each (dim, res): tools/ics/make_sod.py --dim DIM --res RES, then
-`sphtask -i IC --t-end 0.1 -t 2 -q -o OUT`, and tools/score_sod.py --json on the final snapshot
-(default window 0.25 <= x <= 0.75, which excludes the waves of the periodic image). Asserts
-  - L1_rho, L1_P, L1_v each below its bound (about 1.25 x the value measured when the test was
-    written, so a real regression fails);
-  - per dimension, L1_rho and L1_P at the higher resolution < at the lower one.
+`sphtask -i IC --t-end 0.1 -t 2 -q -o OUT [-P SPH:scheme=SCHEME]`, and tools/score_sod.py --json on
+the final snapshot (default window 0.25 <= x <= 0.75, which excludes the waves of the periodic
+image). Asserts
+  - 1D res 64 (576 particles): L1_rho within 10% of SWIFT's Gadget-2 figure on the same tube, 0.0028
+    (the same scheme and resolution: more than that is a regression, not noise; measured 0.00297);
+  - 1D res 64 -> 128: L1_rho, L1_P and L1_v fall by at least a factor 1.6 (first order at the
+    discontinuities, the order a shock-capturing scheme has there, is a factor 2; measured
+    1.98, 1.96, 2.19);
+  - 3D res 16 (18,432 particles): L1_rho within 10% of SWIFT's Gadget-2 figure, 0.0255 (measured 0.0255).
+    In 3D L1_rho does not fall with N at these resolutions, for SWIFT either (0.0252 at 147k).
 Prints a table (dim, res, N, L1 rho, L1 P, L1 v, wall seconds).
 
-SWIFT's Gadget-2 figures for reference: 1D 576 particles L1_rho 0.0028; 3D 18k particles 0.0255.
-Note on 3D: at these resolutions L1_rho is nearly flat in N (measured at t = 0.1: res 8 0.02583,
-res 10 0.02514, res 12 0.02525, res 16 (18432 particles) 0.02552, the last matching SWIFT's 0.0255),
-so the 3D "falls with resolution" check (res 8 -> 12) has only a ~2% margin. It is stable because
-the results are bitwise identical for any thread count; L1_P falls monotonically (0.0353, 0.0335,
-0.0327, 0.0321).
+SCHEME (SPH:scheme, default gadget2): the same runs and bounds for another registered scheme
+(density_energy measures within 1% of gadget2 on these tubes: 1D res 64 0.002986, res 128 0.001510).
 """
 import json
 import os
@@ -30,24 +28,28 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "..", "tools")
 MAKE_SOD = os.path.join(TOOLS, "ics", "make_sod.py")
 SCORE = os.path.join(TOOLS, "score_sod.py")
 T_END = 0.1
 
-# (dim, res): expected N and bounds on (L1_rho, L1_P, L1_v), ~1.25 x measured (sphtask 0.1.0,
-# global steps, CFL 0.1, eta 1.2348, alpha 0.8; measured values in the comments).
+# (dim, res): expected N and the bound on L1_rho (None: none), each 1.1 x SWIFT's Gadget-2 figure.
+SWIFT_1D_576, SWIFT_3D_18K = 0.0028, 0.0255
 RUNS = [
-    (1, 64, 576, (0.0037, 0.0048, 0.0073)),    # measured 0.002947, 0.003818, 0.005866 (SWIFT: rho 0.0028)
-    (1, 128, 1152, (0.0019, 0.0024, 0.0033)),  # measured 0.001492, 0.001949, 0.002665
-    (3, 8, 2304, (0.0323, 0.0441, 0.0504)),    # measured 0.025830, 0.035294, 0.040297
-    (3, 12, 7776, (0.0316, 0.0408, 0.0500)),   # measured 0.025246, 0.032673, 0.039963
+    (1, 64, 576, 1.1 * SWIFT_1D_576),
+    (1, 128, 1152, None),
+    (3, 16, 18432, 1.1 * SWIFT_3D_18K),
 ]
+CONVERGENCE_1D = 1.6  # L1(res 64) / L1(res 128) at least: first order would be 2
 KEYS = ("L1_rho", "L1_P", "L1_v")
 
 
 def run(args, timeout=120):
+    timeout = budget.seconds(timeout)
     r = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
     if r.returncode != 0:
         raise RuntimeError(f"{os.path.basename(args[1] if args[0] == sys.executable else args[0])} "
@@ -77,9 +79,8 @@ def main():
                 problems.append(f"{dim}D res {res}: final snapshot at t = {s['t']}, expected {T_END}")
             if s["n"] != n_expected // 2:  # the window [0.25, 0.75] holds half the particles
                 problems.append(f"{dim}D res {res}: {s['n']} particles scored, expected {n_expected // 2}")
-            for k, b in zip(KEYS, bounds):
-                if not s[k] < b:
-                    problems.append(f"{dim}D res {res}: {k} = {s[k]:.6f} >= bound {b}")
+            if bounds is not None and not s["L1_rho"] < bounds:
+                problems.append(f"{dim}D res {res}: L1_rho = {s['L1_rho']:.6f} >= {bounds:.6f} (1.1 x SWIFT's)")
     except (RuntimeError, subprocess.TimeoutExpired) as e:
         problems.append(str(e).replace(tmp, "TMP"))
     finally:
@@ -88,19 +89,18 @@ def main():
     print(f"{'dim':>3} {'res':>4} {'N':>6} {'L1 rho':>9} {'L1 P':>9} {'L1 v':>9} {'wall s':>7}")
     for dim, res, n, s, wall in rows:
         print(f"{dim:>3} {res:>4} {n:>6} {s['L1_rho']:9.6f} {s['L1_P']:9.6f} {s['L1_v']:9.6f} {wall:7.2f}")
-    for dim in sorted({r[0] for r in rows}):
-        mine = sorted((r for r in rows if r[0] == dim), key=lambda r: r[1])
-        for lo, hi in zip(mine, mine[1:]):
-            for k in ("L1_rho", "L1_P"):
-                if not hi[3][k] < lo[3][k]:
-                    problems.append(f"{dim}D: {k} does not fall with resolution: res {lo[1]} {lo[3][k]:.6f}"
-                                    f" -> res {hi[1]} {hi[3][k]:.6f}")
+    one_d = sorted((r for r in rows if r[0] == 1), key=lambda r: r[1])
+    for lo, hi in zip(one_d, one_d[1:]):
+        for k in KEYS:
+            if not lo[3][k] >= CONVERGENCE_1D * hi[3][k]:
+                problems.append(f"1D: {k} falls by {lo[3][k] / hi[3][k]:.3f} from res {lo[1]} to res {hi[1]} "
+                                f"(at least {CONVERGENCE_1D})")
     if len(rows) != len(RUNS) and not problems:
         problems.append("not every run was scored")
     if problems:
         print(f"sod_convergence.py ({scheme}): FAIL:\n  " + "\n  ".join(problems))
         return 1
-    print(f"sod_convergence.py ({scheme}): OK: every L1 below its bound, L1_rho and L1_P fall with resolution")
+    print(f"sod_convergence.py ({scheme}): OK: L1_rho within 10% of SWIFT's, first-order convergence in 1D")
     return 0
 
 

@@ -20,6 +20,9 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 TOL = 1e-4
 ASSERTED = ("Densities", "SmoothingLengths", "Pressures", "InternalEnergies")
 REPORTED = ("Entropies",)
@@ -47,7 +50,7 @@ def main():
     tmp = tempfile.mkdtemp(prefix="sphtask_swift_t0_")
     try:
         r = subprocess.run([binary, "-i", ic, "--steps", "0", "-o", os.path.join(tmp, "out"), "-q"],
-                           capture_output=True, text=True, timeout=60)
+                           capture_output=True, text=True, timeout=budget.seconds(60))
         snap = os.path.join(tmp, "out", "snapshot_0000.hdf5")
         if r.returncode != 0 or not os.path.isfile(snap):
             print(f"swift_t0.py: FAIL: sphtask exit {r.returncode}: {r.stderr.strip()}")

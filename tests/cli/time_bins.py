@@ -26,11 +26,14 @@ TOOLS = os.path.normpath(os.path.join(HERE, "..", "..", "tools"))
 sys.path.insert(0, TOOLS)
 import score  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 
 def run(binary, ic, out, extra):
     cmd = [binary, os.path.join(TOOLS, "scenes", "sedov_3d.yml"), "-P", f"InitialConditions:file_name={ic}",
            "-P", "SPH:CFL_condition=0.05", "-t", "2", "-o", out] + extra
-    res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=budget.seconds(300))
     if res.returncode != 0:
         sys.exit(f"time_bins.py: {' '.join(cmd)} failed: {res.stderr.strip()}")
     steps, updates = 0, 0

@@ -23,6 +23,9 @@ import sys
 import tempfile
 from collections import defaultdict
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import budget  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 PLOT = os.path.normpath(os.path.join(HERE, "..", "..", "tools", "plot_timeline"))
 THREADS = 2
@@ -34,6 +37,7 @@ def fail(msg):
 
 
 def run(cmd, timeout=60):
+    timeout = budget.seconds(timeout)
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     if res.returncode != 0:
         fail(f"{' '.join(cmd)} exited {res.returncode}: {res.stderr.strip()}")

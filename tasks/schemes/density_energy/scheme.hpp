@@ -105,10 +105,9 @@ template <class K> class Scheme {
   // ---- the loops: the density sums, the h iteration, the force ----
   static constexpr std::array<SchemeLoop, 3> loops = {density_loop, ghost_loop, SchemeLoop{"force", PhaseShape::pairs}};
   void run_pairs(int /*loop: the force*/, const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds,
-                 const PairTask<D>& task, bool bins, const LimiterParams& limiter) const {
+                 const PairTask<D>& task, const LimiterParams& limiter) const {
     const ForceTerms<K> terms(p_, prm_.viscosity_params);
-    if (bins) pair_task_loop(ForceInteraction<K, true, true, ForceTerms<K>>(p_, p_.u_dt, limiter, terms), grid, bounds, task, true);
-    else pair_task_loop(ForceInteraction<K, true, false, ForceTerms<K>>(p_, p_.u_dt, limiter, terms), grid, bounds, task, false);
+    pair_task_loop(ForceInteraction<K, true, true, ForceTerms<K>>(p_, p_.u_dt, limiter, terms), grid, bounds, task, true);
   }
 
   // ---- what the engine and the snapshots see: P and A from the full-step u ----
