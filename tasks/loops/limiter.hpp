@@ -1,8 +1,9 @@
 #pragma once
 // The time-step limiter's share of a force interaction, for every scheme: each active particle
-// learns its smallest neighbour bin, and sleeping neighbours whose bin is too far above an active
-// particle's (or above what the pair's signal velocity allows them) are flagged to wake up
-// (Saitoh & Makino 2009, sec. 3).
+// learns its smallest neighbour bin, and sleeping neighbours whose step is too long for an active
+// neighbour are flagged to wake up, remembering the smallest bin asked of them (Saitoh & Makino
+// 2009; Durier & Dalla Vecchia 2012; SWIFT's limiter). The solver's timestep node then shortens
+// their steps (solver/integrator_nodes.hpp, wake_up).
 #include <algorithm>
 #include <cstdint>
 
@@ -13,18 +14,24 @@ namespace sphtask::tasks {
 
 struct LimiterParams {
   int max_bin_difference = -1;  // wake neighbours more bins above; < 0: off
-  // The Courant step a sleeping neighbour j would take from this pair's signal velocity,
-  // dt_j = courant h_j / v_sig_ij, in bins of `tick`.
-  double courant = 0, tick = 1;
+  double courant = 0;           // 2 gamma_K C_CFL: a sleeper's step may not exceed courant h / v_sig
+  double tick = 1;
 };
 
-struct LimiterView {
-  const double* h;
-  const std::int8_t* bin;
-  std::int8_t* min_ngb_bin;
-  std::uint8_t* wake;
+// The wake flag: 0, or one more than the smallest bin asked of the particle by an active neighbour.
+inline std::int8_t woken_to(std::int8_t flag, int bin) {
+  const int asked = bin + 1;
+  return static_cast<std::int8_t>(flag == 0 ? asked : std::min<int>(flag, asked));
+}
 
-  explicit LimiterView(CoreFields& p) : h(p.h.data()), bin(p.bin.data()), min_ngb_bin(p.min_ngb_bin.data()), wake(p.wake.data()) {}
+struct LimiterView {
+  const std::int8_t* bin;
+  const double* h;
+  std::int8_t* min_ngb_bin;
+  std::int8_t* wake;
+
+  explicit LimiterView(CoreFields& p)
+      : bin(p.bin.data()), h(p.h.data()), min_ngb_bin(p.min_ngb_bin.data()), wake(p.wake.data()) {}
 
   // Particle i's side, carried through its row of the pair loop.
   struct Acc {
@@ -35,20 +42,26 @@ struct LimiterView {
 
   template <bool Symmetric>
   [[gnu::always_inline]] void pair(Acc& a, std::uint32_t i, std::uint32_t j, bool active_i, bool active_j, double v_sig,
-            const LimiterParams& lp) const {
+                                   const LimiterParams& lp) const {
     const int bin_j = bin[j];
     if (active_i) a.ngb_bin = std::min(a.ngb_bin, bin_j);
     if (Symmetric && active_j) min_ngb_bin[j] = static_cast<std::int8_t>(std::min<int>(min_ngb_bin[j], a.bin));
     if (lp.max_bin_difference >= 0) {
-      // Wake a sleeping neighbour whose bin is too far above the active particle's, or above
-      // what the pair's signal velocity allows it (a shock arriving from an active region).
-      auto too_slow = [&](int bin_sleeper, int bin_awake, double h_sleeper) {
-        const int courant_bin = physics::bin_for(lp.courant * h_sleeper / v_sig, lp.tick);
-        return bin_sleeper > bin_awake + lp.max_bin_difference || bin_sleeper > courant_bin;
-      };
-      if (active_i && !active_j && too_slow(bin_j, a.bin, h[j])) wake[j] = 1;
-      if (Symmetric && active_j && !active_i && too_slow(a.bin, bin_j, h[i])) wake[i] = 1;
+      if (active_i && !active_j) wake_if_due(j, bin_j, a.bin, v_sig, lp);
+      if (Symmetric && active_j && !active_i) wake_if_due(i, a.bin, bin_j, v_sig, lp);
     }
+  }
+
+  // A sleeper's step may be at most max_bin_difference bins above an active neighbour's, and no
+  // longer than the Courant step of the pair's signal velocity (a shock arriving from the active
+  // side, which the sleeper's own criterion has not seen yet).
+  [[gnu::always_inline]] void wake_if_due(std::uint32_t s, int bin_s, int bin_awake, double v_sig,
+                                          const LimiterParams& lp) const {
+    int wanted = bin_awake + lp.max_bin_difference;
+    const double allowed = lp.courant * h[s];
+    if (v_sig * static_cast<double>(physics::bin_length(bin_s)) * lp.tick > allowed)
+      wanted = std::min(wanted, std::max(physics::bin_for(allowed / v_sig, lp.tick), 0));
+    if (bin_s > wanted) wake[s] = woken_to(wake[s], wanted);
   }
 };
 

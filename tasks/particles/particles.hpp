@@ -59,10 +59,11 @@ struct CoreFields {
   Vector3 a;
   Column v_sig;
   // time bins: the tick at which the particle's current step began, the step's length 2^bin
-  // ticks, the smallest bin among its neighbours (for the limiter), and this fire's flags
+  // ticks, the smallest bin among its neighbours, the smallest bin of an active neighbour that
+  // wants it woken (plus one; 0: none), and whether it is updated in this fire
   std::vector<std::int64_t> ti_begin;
-  std::vector<std::int8_t> bin, min_ngb_bin;
-  std::vector<std::uint8_t> active, wake;
+  std::vector<std::int8_t> bin, min_ngb_bin, wake;
+  std::vector<std::uint8_t> active;
 
   template <class Self, class Fn> static void visit(Self& p, Fn& fn) {
     const FieldVisitor<Self, Fn> f{fn};

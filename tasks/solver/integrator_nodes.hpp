@@ -161,7 +161,30 @@ template <class S> void raise_motion_bounds(const SolverState<S>& st, BlockSlot&
   }
 }
 
-// New time steps for the particles just updated; the block's summary for the next step.
+// A sleeping particle an active neighbour woke (SWIFT's timestep_limit_part; Durier & Dalla
+// Vecchia 2012): its step is cut to the step of the bin asked for (loops/limiter.hpp) that holds
+// now. Its opening kick is undone and redone as if it had started that shorter step (the old
+// acceleration up to the new step's middle), so the force at the new end closes a leapfrog step of
+// the new length; a new step that starts now is opened by the next kick1 instead.
+template <class S> void wake_up(SolverState<S>& st, BlockSlot& s, std::uint32_t i) {
+  auto& p = st.p;
+  const int new_bin = p.wake[i] - 1;
+  p.wake[i] = 0;
+  if (new_bin >= p.bin[i]) return;
+  const std::int64_t now = st.ctx.ti_end, begin = p.ti_begin[i], len = physics::bin_length(new_bin);
+  const std::int64_t new_begin = begin + (now - begin) / len * len;
+  // ticks of the old acceleration in v: wanted (to the new step's middle, or to now) and given
+  const double wanted = new_begin == now ? static_cast<double>(now - begin)
+                                         : static_cast<double>(new_begin - begin) + 0.5 * static_cast<double>(len);
+  const double given = 0.5 * static_cast<double>(physics::bin_length(p.bin[i]));
+  kick_particle(st, i, 2 * (wanted - given) * st.clock.tick);
+  p.ti_begin[i] = new_begin;
+  p.bin[i] = static_cast<std::int8_t>(new_bin);
+  s.opened += new_begin == now;
+}
+
+// New time steps for the particles just updated, the woken ones' shortened steps; the block's
+// summary for the next step.
 template <class S> void timestep(SolverState<S>& st, int b) {
   constexpr int D = SolverState<S>::D;
   const StepContext& ctx = st.ctx;
@@ -192,6 +215,9 @@ template <class S> void timestep(SolverState<S>& st, int b) {
       if (s.bad < 0 && bad_value(st, i)) s.bad = i;
     }
   }
+  if (!ctx.sync)
+    for (std::uint32_t i = r.begin; i < r.end; ++i)
+      if (p.wake[i] && !p.active[i]) wake_up(st, s, i);
   summarise_bins(s, p, r.begin, r.end);
   raise_motion_bounds(st, s, r);
 }

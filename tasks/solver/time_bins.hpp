@@ -53,9 +53,8 @@ struct TimeBins {
     }
   }
 
-  // The collect node: the end of the next step is the earliest end of any particle's step (woken
-  // ones end then too); with one shared step every particle takes the smallest bin, aligned where
-  // it starts.
+  // The collect node: the end of the next step is the earliest end of any particle's step; with
+  // one shared step every particle takes the smallest bin, aligned where it starts.
   void collect(const StepContext& ctx, std::span<const BlockSlot> slots) {
     std::int64_t next = std::numeric_limits<std::int64_t>::max();
     int min_bin = physics::max_bin;
@@ -83,7 +82,7 @@ inline void plan_blocks(StepContext& ctx, std::span<const BlockSlot> slots, cons
   ctx.block_active.assign(nb, 0);
   ctx.block_needed.assign(nb, 0);
   for (std::size_t b = 0; b < nb; ++b)
-    ctx.block_active[b] = ctx.sync || !ctx.bins || slots[b].next_end == ctx.ti_end || slots[b].woken > 0;
+    ctx.block_active[b] = ctx.sync || !ctx.bins || slots[b].next_end == ctx.ti_end;
   for (std::size_t b = 0; b < nb; ++b)
     if (ctx.block_active[b])
       for (int n : neighbours[b]) ctx.block_needed[n] = 1;
@@ -97,17 +96,13 @@ class ParticleStep {
   ParticleStep(const StepContext& ctx, const TimeBins& clock, const CoreFields& p) : ctx_(ctx), clock_(clock), p_(p) {}
 
   double t_begin(std::uint32_t i) const { return clock_.t0 + static_cast<double>(p_.ti_begin[i]) * clock_.tick; }
+  std::int64_t ti_end(std::uint32_t i) const { return p_.ti_begin[i] + physics::bin_length(p_.bin[i]); }
   double full_step(std::uint32_t i) const { return static_cast<double>(physics::bin_length(p_.bin[i])) * clock_.tick; }
-  // A step cut short to end with this one: woken by the limiter, or synchronised at t_limit.
-  bool is_cut(std::uint32_t i) const {
-    return p_.wake[i] ||
-           (ctx_.sync && static_cast<double>(p_.ti_begin[i] + physics::bin_length(p_.bin[i])) > ctx_.ti_sync + 0.5);
-  }
-  // The length of the particle's current step: 2^bin ticks, or up to the end of this step if cut.
+  // A step cut short to end with this one, synchronised at t_limit.
+  bool is_cut(std::uint32_t i) const { return ctx_.sync && static_cast<double>(ti_end(i)) > ctx_.ti_sync + 0.5; }
+  // The length of the particle's current step: as planned, or up to the end of this step if cut.
   double length(std::uint32_t i) const { return is_cut(i) ? ctx_.t_end - t_begin(i) : full_step(i); }
-  bool is_active(std::uint32_t i) const {
-    return ctx_.sync || p_.wake[i] || p_.ti_begin[i] + physics::bin_length(p_.bin[i]) == ctx_.ti_end;
-  }
+  bool is_active(std::uint32_t i) const { return ctx_.sync || ti_end(i) == ctx_.ti_end; }
   bool is_starting(std::uint32_t i) const { return p_.ti_begin[i] == ctx_.ti_cur; }
 
  private:
@@ -126,7 +121,7 @@ struct BinLimits {
 inline int choose_bin(const StepContext& ctx, const TimeBins& clock, const BinLimits& lim, int min_ngb_bin, double dt,
                       std::int64_t origin) {
   int b = physics::bin_for(std::min(dt, lim.dt_max), clock.tick);
-  // (In the first pass the neighbours' bins are not set yet; wake-ups correct any mismatch.)
+  // (In the first pass the neighbours' bins are not set yet; the limiter corrects any mismatch.)
   if (ctx.bins && !ctx.first_pass && lim.max_bin_difference >= 0 && min_ngb_bin != std::numeric_limits<std::int8_t>::max())
     b = std::min(b, min_ngb_bin + lim.max_bin_difference);
   return std::min(b, physics::aligned_bin_limit(origin));
@@ -135,12 +130,10 @@ inline int choose_bin(const StepContext& ctx, const TimeBins& clock, const BinLi
 // The block's bins and the earliest end of its particles' steps, for the next plan.
 inline void summarise_bins(BlockSlot& s, const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
   s.next_end = std::numeric_limits<std::int64_t>::max();
-  s.woken = 0;
   s.min_bin = physics::max_bin;
   s.max_bin = 0;
   for (std::uint32_t i = begin; i < end; ++i) {
     s.next_end = std::min(s.next_end, p.ti_begin[i] + physics::bin_length(p.bin[i]));
-    s.woken += p.wake[i];
     s.min_bin = std::min<int>(s.min_bin, p.bin[i]);
     s.max_bin = std::max<int>(s.max_bin, p.bin[i]);
   }

@@ -96,11 +96,15 @@ TEST_CASE("momentum with mixed bins is conserved to the integration error, and t
     return dp / t1.momentum_scale;
   };
   const double shared = momentum_error(true, 0.1);
-  const double mixed = momentum_error(false, 0.1), mixed_fine = momentum_error(false, 0.05);
+  const double mixed = momentum_error(false, 0.1), mixed_half = momentum_error(false, 0.05),
+               mixed_eighth = momentum_error(false, 0.0125);
   MESSAGE("|dP| / sum m|v| to t = 0.01: one shared step ", shared, "; individual steps ", mixed, " (CFL 0.1), ",
-          mixed_fine, " (CFL 0.05)");
+          mixed_half, " (CFL 0.05), ", mixed_eighth, " (CFL 0.0125)");
   CHECK(shared < 1e-13);
-  // A particle and its slower neighbour are kicked over different steps: second order in dt.
+  // A particle and its slower neighbour are kicked over different steps, and a woken particle's
+  // step is cut where its opening kick did not plan it (the limiter's correction is exact only to
+  // first order in the cut): the error falls at least as dt, checked over a factor 4 in dt (from
+  // CFL 0.05: at 0.1 few particles are woken, so 0.1 and 0.05 need not be ordered).
   CHECK(mixed < 1e-2);
-  CHECK(mixed_fine < 0.5 * mixed);
+  CHECK(mixed_eighth < 0.25 * mixed_half);
 }

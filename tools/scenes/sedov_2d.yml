@@ -11,6 +11,7 @@ InitialConditions:
 
 TimeIntegration:
   time_end: 0.05
+  dt_max: 1e-2                  # as SWIFT's reference run (its used_parameters.yml)
 
 Snapshots:
   output_dir: output
