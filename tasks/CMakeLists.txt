@@ -2,6 +2,7 @@
 file(GLOB scheme_units CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schemes/*/register.cpp)
 add_library(sphtask_tasks STATIC
   cells/cell_grid.cpp
+  cells/cell_tree.cpp
   graph/task_graph.cpp
   schemes/registry.cpp
   solver/checkpoint.cpp

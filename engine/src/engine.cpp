@@ -145,11 +145,13 @@ DryRun dry_run_of(std::unique_ptr<EngineState> impl) {
   d.graph = graph_stats_of(*impl->solver);
   d.particle_bytes = impl->solver->particle_bytes();
   // Per node and edge of a oneTBB continue_node graph, measured here on Debian 12's oneTBB 2021.8
-  // (about 300 and 50 bytes); per sub-cell box and range; the sort's key, order and scratch column.
+  // (about 300 and 50 bytes); per tree node (box, support and range: at most one per particle
+  // over the leaf size, plus the 2^D sub-cells of each cell); the sort's key, path, order and
+  // scratch columns.
   const std::size_t cells = static_cast<std::size_t>(d.graph.cells[0]) * d.graph.cells[1] * d.graph.cells[2];
-  const std::size_t subcells = cells << d.dimension;
+  const std::size_t tree_nodes = (cells << d.dimension) + cells + 2 * d.particles / 32;
   d.predicted_bytes = d.particle_bytes + d.graph.nodes * 300 + d.graph.edges * 50 +
-                      subcells * (sizeof(double) * (2 * d.dimension + 1) + 4) + d.particles * 24;
+                      tree_nodes * (sizeof(double) * (2 * d.dimension + 1) + 4 + 16) + d.particles * 40;
   return d;
 }
 }  // namespace

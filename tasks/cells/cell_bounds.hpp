@@ -1,10 +1,11 @@
 #pragma once
-// Where the particles of a sub-cell really are and how far their kernels reach: the pair loops
-// skip sub-cell pairs, and particles, that are out of each other's reach.
+// Where the particles of a tree node really are and how far their kernels reach: the pair loops
+// skip node pairs, and particles, that are out of each other's reach.
 #include <algorithm>
 #include <array>
 #include <limits>
 
+#include "tasks/cells/cell_grid.hpp"
 #include "tasks/particles/particles.hpp"
 #include "tasks/physics/kernel.hpp"
 
@@ -38,6 +39,48 @@ template <class K> double support_of(const CoreFields& p, std::uint32_t begin, s
   double h_max = 0;
   for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
   return physics::kernel_gamma<K> * h_max;
+}
+
+// The bounds of cell c's tree nodes: leaves from their particles, parents from their children
+// (a reverse pass meets children first). Active: also count the particles flagged active.
+template <class K>
+void bound_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, std::vector<Bounds<K::dim>>& bounds,
+                     bool active) {
+  constexpr int D = K::dim;
+  for (std::uint32_t k = grid.root(c + 1); k-- > grid.root(c);) {
+    const TreeNode& t = grid.node(k);
+    Bounds<D>& b = bounds[k];
+    if (t.leaf()) {
+      b = bounds_of<K>(p, t.begin, t.end);
+      if (active)
+        for (std::uint32_t i = t.begin; i < t.end; ++i) b.active += p.active[i];
+      continue;
+    }
+    b = bounds[t.first_child];
+    for (std::uint32_t ch = t.first_child + 1; ch < t.first_child + t.children; ++ch) {
+      const Bounds<D>& o = bounds[ch];
+      for (int d = 0; d < D; ++d) {
+        b.lo[d] = std::min(b.lo[d], o.lo[d]);
+        b.hi[d] = std::max(b.hi[d], o.hi[d]);
+      }
+      b.support = std::max(b.support, o.support);
+      b.active += o.active;
+    }
+  }
+}
+
+// Only the supports of cell c's nodes, after the ghost changed h (neighbouring ghosts may be
+// reading the boxes).
+template <class K>
+void support_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, std::vector<Bounds<K::dim>>& bounds) {
+  for (std::uint32_t k = grid.root(c + 1); k-- > grid.root(c);) {
+    const TreeNode& t = grid.node(k);
+    double support = 0;
+    if (t.leaf()) support = support_of<K>(p, t.begin, t.end);
+    for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch)
+      support = std::max(support, bounds[ch].support);
+    bounds[k].support = support;
+  }
 }
 
 // Squared distance from point x to box b (called per particle and sub-cell pair: kept branch-free).

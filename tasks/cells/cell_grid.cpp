@@ -64,7 +64,13 @@ CellGrid<D>::CellGrid(const GridRegion& region, double min_width, std::size_t n,
   }
   build_numbering();
   build_pair_tasks();
-  sub_start_.assign(num_cells() * subcells + 1, 0);
+  cell_start_.assign(num_cells() + 1, 0);
+  root_.resize(num_cells() + 1);
+  nodes_.clear();
+  for (int c = 0; c <= num_cells(); ++c) {  // empty cells until the first sort
+    root_[c] = static_cast<std::uint32_t>(nodes_.size());
+    if (c < num_cells()) nodes_.push_back({0, 0, 0, 0});
+  }
 }
 
 template <int D> double CellGrid<D>::min_cell_width() const {
@@ -166,22 +172,30 @@ template <int D> void CellGrid<D>::build_pair_tasks() {
       }
 }
 
-template <int D> int CellGrid<D>::subcell_of(const std::array<double, 3>& x) const {
+template <int D> std::pair<int, std::uint64_t> CellGrid<D>::locate(const std::array<double, 3>& x) const {
+  constexpr int L = max_tree_depth<D>;
   std::array<int, D> c;
-  int sub = 0;
+  std::array<std::uint64_t, D> q;
   for (int d = 0; d < D; ++d) {
     const double f = (x[d] - region_.lo[d]) / width_[d];  // in cell widths; clamped below
     c[d] = static_cast<int>(std::clamp(f, 0.0, n_[d] - 1.0));
-    if (std::clamp(f - c[d], 0.0, 1.0) >= 0.5) sub |= 1 << d;
+    // the position inside the cell on a 2^L grid (scaling by 2^L is exact, so the first digit
+    // is the half-width sub-cell: f - c >= 0.5)
+    const double g = std::ldexp(std::clamp(f - c[d], 0.0, 1.0), L);
+    q[d] = std::min(static_cast<std::uint64_t>(g), (std::uint64_t{1} << L) - 1);
   }
-  return cell_id(c) * subcells + sub;
+  std::uint64_t path = 0;
+  for (int level = L - 1; level >= 0; --level)
+    for (int d = D - 1; d >= 0; --d) path = (path << 1) | ((q[d] >> level) & 1);
+  return {cell_id(c), path};
 }
 
 template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) {
   const std::size_t n = x[0].size();
-  const int keys = num_cells() * subcells;
-  std::vector<std::uint32_t> key(n);
-  std::vector<std::uint32_t> count(keys + 1, 0);
+  const int cells = num_cells();
+  std::vector<std::uint32_t> cell(n);
+  std::vector<std::uint64_t> path(n);
+  cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
     if (region_.periodic)
@@ -193,13 +207,25 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
         if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
         xi[d] = xd;
       }
-    key[i] = static_cast<std::uint32_t>(subcell_of(xi));
-    ++count[key[i] + 1];
+    const auto [c, p] = locate(xi);
+    cell[i] = static_cast<std::uint32_t>(c);
+    path[i] = p;
+    ++cell_start_[c + 1];
   }
-  for (int k = 0; k < keys; ++k) count[k + 1] += count[k];
-  sub_start_ = count;
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[count[key[i]]++] = static_cast<std::uint32_t>(i);
+  for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Stable counting sort by cell, then each cell's tree sorts its particles further.
+  std::vector<std::uint32_t> order(n), next(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[next[cell[i]]++] = static_cast<std::uint32_t>(i);
+  std::vector<std::uint64_t> sorted_path(n);
+  for (std::size_t k = 0; k < n; ++k) sorted_path[k] = path[order[k]];
+  nodes_.clear();
+  std::vector<std::uint64_t> path_tmp;
+  std::vector<std::uint32_t> order_tmp;
+  for (int c = 0; c < cells; ++c) {
+    root_[c] = static_cast<std::uint32_t>(nodes_.size());
+    build_cell_tree<D>(cell_start_[c], cell_start_[c + 1], sorted_path.data(), order.data(), nodes_, path_tmp, order_tmp);
+  }
+  root_[cells] = static_cast<std::uint32_t>(nodes_.size());
   return order;
 }
 
@@ -212,10 +238,55 @@ template <int D> std::vector<std::pair<int, std::array<double, D>>> CellGrid<D>:
   return out;
 }
 
-template <int D> void CellGrid<D>::restore_ranges(std::vector<std::uint32_t> ranges) {
-  if (ranges.size() != sub_start_.size())
-    throw std::invalid_argument("checkpoint: the cell ranges do not fit the cell grid");
-  sub_start_ = std::move(ranges);
+// Saved as: cell_start (cells + 1), root (cells + 1), then begin, end, first_child, children of
+// every node.
+template <int D> std::vector<std::uint32_t> CellGrid<D>::ranges() const {
+  std::vector<std::uint32_t> out(cell_start_);
+  out.insert(out.end(), root_.begin(), root_.end());
+  for (const TreeNode& t : nodes_) out.insert(out.end(), {t.begin, t.end, t.first_child, t.children});
+  return out;
+}
+
+template <int D> void CellGrid<D>::restore_ranges(const std::vector<std::uint32_t>& r) {
+  auto fail = [] {
+    throw std::invalid_argument(
+        "checkpoint: the cells' particle ranges do not make a tree of each cell over the particles in order (damaged?)");
+  };
+  const std::size_t cells = static_cast<std::size_t>(num_cells());
+  if (r.size() < 2 * (cells + 1) || (r.size() - 2 * (cells + 1)) % 4 != 0) fail();
+  std::vector<std::uint32_t> start(r.begin(), r.begin() + cells + 1), root(r.begin() + cells + 1, r.begin() + 2 * (cells + 1));
+  std::vector<TreeNode> nodes((r.size() - 2 * (cells + 1)) / 4);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const std::uint32_t* t = r.data() + 2 * (cells + 1) + 4 * k;
+    nodes[k] = {t[0], t[1], t[2], t[3]};
+  }
+  if (start.front() != 0 || start.back() != n_particles_ || !std::is_sorted(start.begin(), start.end())) fail();
+  if (root.front() != 0 || root.back() != nodes.size()) fail();
+  // Every cell: a root over the cell's particles, then nodes inside it whose children are
+  // consecutive nodes after them, in the cell, partitioning their particles in order; leaves as
+  // the sort writes them (first_child 0).
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (!(root[c] < root[c + 1])) fail();
+    if (nodes[root[c]].begin != start[c] || nodes[root[c]].end != start[c + 1]) fail();
+    for (std::uint32_t k = root[c]; k < root[c + 1]; ++k) {
+      const TreeNode& t = nodes[k];
+      if (t.begin > t.end || t.begin < start[c] || t.end > start[c + 1]) fail();
+      if (t.leaf()) {
+        if (t.first_child != 0) fail();
+        continue;
+      }
+      if (t.first_child <= k || t.first_child >= root[c + 1] || t.children > root[c + 1] - t.first_child) fail();
+      std::uint32_t at = t.begin;
+      for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch) {
+        if (nodes[ch].begin != at) fail();
+        at = nodes[ch].end;
+      }
+      if (at != t.end) fail();
+    }
+  }
+  cell_start_ = std::move(start);
+  root_ = std::move(root);
+  nodes_ = std::move(nodes);
 }
 
 template <int D> std::vector<int> CellGrid<D>::block_neighbours(int b) const {

@@ -6,9 +6,10 @@
 // correct, since clamping keeps neighbours in neighbouring cells; only slower).
 //
 // Cells are numbered block-major (all cells of block 0, then block 1, ...), and particles are
-// counting-sorted by cell and, inside a cell, by its 2^D half-width sub-cells, so every sub-cell,
-// cell and block is one contiguous particle range. Sub-cells let pair loops skip the parts of two
-// neighbouring cells that are out of reach (cells are sized by the largest h in the box).
+// sorted by cell and, inside a cell, by the nodes of its tree (cell_tree.hpp), so every node,
+// cell and block is one contiguous particle range. The trees let pair loops skip the parts of two
+// neighbouring cells that are out of reach (cells are sized by the largest h in the box, so a
+// dense region sits in a few cells).
 //
 // Interactions: every pair of neighbouring cells (and every cell with itself) is listed once, with
 // the periodic shift of its second cell. A pair belongs to the block holding the pair's lower
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tasks/cells/cell_tree.hpp"
 #include "tasks/particles/particles.hpp"
 
 namespace sphtask::tasks {
@@ -59,9 +61,11 @@ template <int D> class CellGrid {
   double requested_width() const { return requested_width_; }
   int particles_per_block() const { return particles_per_block_; }
   std::size_t particle_count() const { return n_particles_; }
-  // The particle ranges of the last sort, to save with a checkpoint and restore without sorting.
-  const std::vector<std::uint32_t>& ranges() const { return sub_start_; }
-  void restore_ranges(std::vector<std::uint32_t> ranges);
+  // The cells' particle ranges and trees of the last sort, to save with a checkpoint and restore
+  // without sorting; restore_ranges() throws std::invalid_argument unless they make a valid tree
+  // of every cell over the particles in order.
+  std::vector<std::uint32_t> ranges() const;
+  void restore_ranges(const std::vector<std::uint32_t>& ranges);
 
   const std::array<int, D>& cells_per_dim() const { return n_; }
   const std::array<int, D>& blocks_per_dim() const { return nb_; }
@@ -75,13 +79,14 @@ template <int D> class CellGrid {
   // The sort's permutation (new position k holds old position order[k]), after wrapping x.
   std::vector<std::uint32_t> sort_order(Vector3& x);
 
-  static constexpr int subcells = 1 << D;
-
-  // Particle ranges from the last sort.
-  std::uint32_t subcell_begin(int c, int s) const { return sub_start_[c * subcells + s]; }
-  std::uint32_t subcell_end(int c, int s) const { return sub_start_[c * subcells + s + 1]; }
-  std::uint32_t cell_begin(int c) const { return sub_start_[c * subcells]; }
-  std::uint32_t cell_end(int c) const { return sub_start_[(c + 1) * subcells]; }
+  // Particle ranges and trees from the last sort. The nodes of cell c are root(c) .. root(c + 1) - 1,
+  // the root first; the nodes of a block are those of its cells.
+  std::uint32_t cell_begin(int c) const { return cell_start_[c]; }
+  std::uint32_t cell_end(int c) const { return cell_start_[c + 1]; }
+  const std::vector<TreeNode>& nodes() const { return nodes_; }
+  const TreeNode& node(std::uint32_t k) const { return nodes_[k]; }
+  std::uint32_t root(int c) const { return root_[c]; }
+  std::size_t node_count() const { return nodes_.size(); }
   std::uint32_t block_begin(int b) const { return cell_begin(block_first_cell_[b]); }
   std::uint32_t block_end(int b) const { return cell_begin(block_first_cell_[b + 1]); }
   int block_first_cell(int b) const { return block_first_cell_[b]; }
@@ -96,8 +101,8 @@ template <int D> class CellGrid {
   // Pair tasks in their fixed global (chain) order.
   const std::vector<PairTask<D>>& pair_tasks() const { return tasks_; }
 
-  // Sub-cell key (cell * 2^D + sub-cell) of a position inside the box.
-  int subcell_of(const std::array<double, 3>& x) const;
+  // The cell of a position inside the box, and its Morton path inside the cell (cell_tree.hpp).
+  std::pair<int, std::uint64_t> locate(const std::array<double, 3>& x) const;
 
  private:
   int cell_id(const std::array<int, D>& c) const;
@@ -113,7 +118,9 @@ template <int D> class CellGrid {
   std::vector<std::array<int, D>> coord_;  // cell id -> coordinates
   std::vector<int> id_of_lex_;             // lexicographic cell index -> cell id
   std::vector<int> block_first_cell_;      // block b holds cells [first[b], first[b+1])
-  std::vector<std::uint32_t> sub_start_;   // sub-cell k holds particles [start[k], start[k+1])
+  std::vector<std::uint32_t> cell_start_;  // cell c holds particles [start[c], start[c+1])
+  std::vector<std::uint32_t> root_;        // cell c's nodes are [root[c], root[c+1])
+  std::vector<TreeNode> nodes_;
   std::vector<PairTask<D>> tasks_;
 };
 

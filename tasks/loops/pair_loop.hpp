@@ -89,64 +89,99 @@ void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>
   }
 }
 
-// A sub-cell seen from a particle: its range, its bounds and the shift of its periodic image.
-template <int D> struct NeighbourRange {
-  Range range;
+// A neighbouring cell seen from a particle: its tree's root and the shift of its periodic image.
+template <int D> struct NeighbourCell {
+  std::uint32_t root;
   std::array<double, D> shift;
-  const Bounds<D>* bounds;
 };
 
-// The sub-cells of the 3^D cells around cell c (the ghost's gather reach), non-empty ones only,
-// in stencil order.
-template <int D>
-void stencil_subcells(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, int c,
-                      std::vector<NeighbourRange<D>>& out) {
+// The 3^D cells around cell c (the ghost's gather reach), non-empty ones only, in stencil order.
+template <int D> void stencil_cells(const CellGrid<D>& grid, int c, std::vector<NeighbourCell<D>>& out) {
   out.clear();
   for (const auto& [cn, shift] : grid.stencil(c))
-    for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
-      if (grid.subcell_begin(cn, sub) < grid.subcell_end(cn, sub))
-        out.push_back({Range{grid.subcell_begin(cn, sub), grid.subcell_end(cn, sub)}, shift,
-                       &bounds[cn * CellGrid<D>::subcells + sub]});
+    if (grid.cell_begin(cn) < grid.cell_end(cn)) out.push_back({grid.root(cn), shift});
 }
 
-// One active particle against a list of sub-cells with a one-sided interaction (the ghost's
-// gather): the same pairs, in the same order, as pair_loop over each sub-cell in turn.
-template <class I> void gather_loop(const I& it, std::uint32_t i, const std::vector<NeighbourRange<I::dim>>& ranges) {
+// Particle i at xi against the leaves of node k within its reach, in tree order.
+template <class I>
+void gather_node(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi, double Hi2, typename I::Acc& acc,
+                 const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds, std::uint32_t k, bool same_cell) {
+  if (out_of_reach<I>(xi, Hi2, &bounds[k])) return;
+  const TreeNode& t = grid.node(k);
+  if (t.leaf()) {
+    pair_row(it, i, xi, Hi2, true, acc, t.begin, t.end, same_cell);
+    return;
+  }
+  for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch)
+    gather_node(it, i, xi, Hi2, acc, grid, bounds, ch, same_cell);
+}
+
+// One active particle against its stencil's cells with a one-sided interaction (the ghost's
+// gather): the same pairs, in the same order, as pair_loop over each leaf in reach in turn.
+template <class I>
+void gather_loop(const I& it, std::uint32_t i, const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds,
+                 const std::vector<NeighbourCell<I::dim>>& cells) {
   static_assert(!I::symmetric, "a gather updates one particle");
   const double Hi2 = I::support2 * it.h[i] * it.h[i];
   auto acc = it.begin(i);
-  for (const NeighbourRange<I::dim>& nb : ranges) {
-    const std::array<double, I::dim> xi = shifted(it, i, nb.shift);
-    if (out_of_reach<I>(xi, Hi2, nb.bounds)) continue;
-    pair_row(it, i, xi, Hi2, true, acc, nb.range.begin, nb.range.end, nb.shift == std::array<double, I::dim>{});
-  }
+  for (const NeighbourCell<I::dim>& nb : cells)
+    gather_node(it, i, shifted(it, i, nb.shift), Hi2, acc, grid, bounds, nb.root,
+                nb.shift == std::array<double, I::dim>{});
   it.end(i, acc);
 }
 
-// A cell pair as a task body runs it: sub-cell by sub-cell, skipping sub-cell pairs whose boxes
-// are farther apart than the larger of their kernel supports. With time bins only sub-cell pairs
-// holding an active particle are run.
-template <int D, class F>
-void for_each_subcell_pair(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, const CellPair<D>& cp,
-                           bool bins, F&& f) {
-  constexpr int S = CellGrid<D>::subcells;
-  const bool self = cp.is_self();
-  for (int a = 0; a < S; ++a) {
-    const Range ra{grid.subcell_begin(cp.ci, a), grid.subcell_end(cp.ci, a)};
-    if (ra.begin == ra.end) continue;
-    const Bounds<D>& ba = bounds[cp.ci * S + a];
-    if (self && (!bins || ba.active > 0)) f(ra, ra, true, nullptr);
-    for (int b = self ? a + 1 : 0; b < S; ++b) {
-      const Range rb{grid.subcell_begin(cp.cj, b), grid.subcell_end(cp.cj, b)};
-      if (rb.begin == rb.end) continue;
-      const Bounds<D>& bb = bounds[cp.cj * S + b];
-      if (bins && ba.active == 0 && bb.active == 0) continue;
-      const double reach = std::max(ba.support, bb.support);
-      if (gap2<D>(ba, bb, cp.shift) >= reach * reach) continue;
-      f(ra, rb, false, &bb);
+// The leaf pairs of two cells' trees within reach, as a task body runs them (SWIFT's recursion
+// into sub-cell pairs): node pairs whose boxes are farther apart than the larger of their kernel
+// supports are skipped whole, and so, with time bins, are node pairs without an active particle.
+// The first node is split down to its leaves, then the second: a fixed order, and where the trees
+// are one level deep the order of the sub-cell pairs the grid had before.
+template <int D, class F> class LeafPairs {
+ public:
+  LeafPairs(const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds, bool bins, F& f)
+      : grid_(grid), bounds_(bounds), bins_(bins), f_(f) {}
+
+  void run(const CellPair<D>& cp) {
+    if (cp.is_self()) self(grid_.root(cp.ci));
+    else pair(grid_.root(cp.ci), grid_.root(cp.cj), cp.shift);
+  }
+
+ private:
+  void self(std::uint32_t k) {
+    if (bins_ && bounds_[k].active == 0) return;
+    const TreeNode& t = grid_.node(k);
+    if (t.leaf()) {
+      if (t.begin < t.end) f_(Range{t.begin, t.end}, Range{t.begin, t.end}, true, nullptr);
+      return;
+    }
+    const std::uint32_t end = t.first_child + t.children;
+    for (std::uint32_t a = t.first_child; a < end; ++a) {
+      self(a);
+      for (std::uint32_t b = a + 1; b < end; ++b) pair(a, b, {});
     }
   }
-}
+
+  void pair(std::uint32_t ka, std::uint32_t kb, const std::array<double, D>& shift) {
+    const Bounds<D>& ba = bounds_[ka];
+    const Bounds<D>& bb = bounds_[kb];
+    if (bins_ && ba.active == 0 && bb.active == 0) return;
+    const double reach = std::max(ba.support, bb.support);
+    if (gap2<D>(ba, bb, shift) >= reach * reach) return;
+    const TreeNode& ta = grid_.node(ka);
+    const TreeNode& tb = grid_.node(kb);
+    if (!ta.leaf()) {
+      for (std::uint32_t ch = ta.first_child; ch < ta.first_child + ta.children; ++ch) pair(ch, kb, shift);
+    } else if (!tb.leaf()) {
+      for (std::uint32_t ch = tb.first_child; ch < tb.first_child + tb.children; ++ch) pair(ka, ch, shift);
+    } else {
+      f_(Range{ta.begin, ta.end}, Range{tb.begin, tb.end}, false, &bb);
+    }
+  }
+
+  const CellGrid<D>& grid_;
+  const std::vector<Bounds<D>>& bounds_;
+  bool bins_;
+  F& f_;
+};
 
 // Every cell pair of a pair task through a symmetric interaction.
 template <class I>
@@ -154,10 +189,12 @@ void pair_task_loop(const I& it, const CellGrid<I::dim>& grid, const std::vector
                     const PairTask<I::dim>& task, bool bins) {
   constexpr int D = I::dim;
   static_assert(I::symmetric, "a pair task updates both cells of each pair once");
-  for (const CellPair<D>& cp : task.pairs)
-    for_each_subcell_pair<D>(grid, bounds, cp, bins, [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
+  for (const CellPair<D>& cp : task.pairs) {
+    auto f = [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
       pair_loop(it, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
-    });
+    };
+    LeafPairs<D, decltype(f)>(grid, bounds, bins, f).run(cp);
+  }
 }
 
 }  // namespace sphtask::tasks

@@ -21,7 +21,7 @@
 
 namespace sphtask::tasks {
 
-inline constexpr std::uint32_t checkpoint_format = 3;  // 3: the limiter's wake flag holds a bin
+inline constexpr std::uint32_t checkpoint_format = 3;  // 3: the limiter's wake flag holds a bin; cell trees
 
 // The solver's scalar state, saved byte for byte.
 struct SavedSolver {
@@ -74,7 +74,8 @@ template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
   const SavedSolver saved{st.clock,  st.h_cell_limit, st.graph_builds,         r.lo, r.size, r.periodic,
                           st.grid->requested_width(), st.grid->particles_per_block(), st.grid->particle_count()};
   out["solver/state"] = bytes_of(&saved, 1);
-  out["solver/cell_ranges"] = bytes_of(st.grid->ranges().data(), st.grid->ranges().size());
+  const std::vector<std::uint32_t> ranges = st.grid->ranges();
+  out["solver/cell_ranges"] = bytes_of(ranges.data(), ranges.size());
   out["solver/blocks"] = bytes_of(st.slots.data(), st.slots.size());
   out["solver/blocks_active"] = bytes_of(st.active_before.data(), st.active_before.size());
   return out;
@@ -106,9 +107,6 @@ template <class S> void validate_restored(const SolverState<S>& st) {
   std::sort(ids.begin(), ids.end());
   if (const auto twin = std::adjacent_find(ids.begin(), ids.end()); twin != ids.end())
     fail(fmt::format("particle ID {} appears twice", *twin));
-  const std::vector<std::uint32_t>& r = st.grid->ranges();
-  if (r.empty() || r.front() != 0 || r.back() != n || !std::is_sorted(r.begin(), r.end()))
-    fail("the cells' particle ranges do not cover the particles in order");
   const TimeBins& c = st.clock;
   if (!(c.tick > 0) || !std::isfinite(c.tick) || !std::isfinite(c.t0) || !std::isfinite(c.time) || c.ti_cur < 0 ||
       c.ti_next < c.ti_cur)
@@ -142,13 +140,13 @@ template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint&
                                           t.particles, t.block_particles);
   std::vector<std::uint32_t> ranges;
   restore_from(ranges, s, "solver/cell_ranges");
-  st.grid->restore_ranges(std::move(ranges));
+  st.grid->restore_ranges(ranges);
   restore_from(st.slots, s, "solver/blocks");
   restore_from(st.active_before, s, "solver/blocks_active");
   if (st.slots.size() != static_cast<std::size_t>(st.grid->num_blocks()) || st.active_before.size() != st.slots.size())
     throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
   validate_restored(st);
-  st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
+  st.bounds.assign(st.grid->node_count(), Bounds<D>{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
 }

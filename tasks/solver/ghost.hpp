@@ -13,7 +13,7 @@
 
 namespace sphtask::tasks {
 
-// Curl: whether the density sums hold the velocity curl. The block's own sub-cell supports are
+// Curl: whether the density sums hold the velocity curl. The block's own tree nodes' supports are
 // updated to the converged h for the force loop.
 template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int block) {
   using K = typename SolverState<S>::K;
@@ -57,7 +57,7 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
     }
   rep.max_iterations = pending.empty() ? 1 : 2;
 
-  std::vector<NeighbourRange<D>> neighbours;
+  std::vector<NeighbourCell<D>> neighbours;
   int current_cell = -1;
   for (int iteration = 2; !pending.empty(); ++iteration) {
     if (iteration > prm.max_ghost_iterations) {
@@ -71,12 +71,12 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
     std::size_t kept = 0;
     for (Pending& q : pending) {
       if (q.cell != current_cell) {  // pending particles are in cell order
-        stencil_subcells(grid, st.bounds, q.cell, neighbours);
+        stencil_cells(grid, q.cell, neighbours);
         current_cell = q.cell;
       }
       p.h[q.i] = q.h;
       gather.clear(q.i);
-      gather_loop(gather, q.i, neighbours);
+      gather_loop(gather, q.i, grid, st.bounds, neighbours);
       const DensitySums<D> s = end_density<K>(gather.load(q.i), p.m[q.i], q.h);
       ++rep.recomputed;
       const HStep step = h_iteration_step<D>(s, q.h, q.bracket, prm.eta, prm.h_tolerance, h_limit);
@@ -91,10 +91,7 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
     pending.resize(kept);
   }
   // Only the supports: neighbouring ghosts may be reading these boxes in their gathers.
-  for (int c = c0; c < c1; ++c)
-    for (int sub = 0; sub < CellGrid<D>::subcells; ++sub)
-      st.bounds[c * CellGrid<D>::subcells + sub].support =
-          support_of<K>(p, grid.subcell_begin(c, sub), grid.subcell_end(c, sub));
+  for (int c = c0; c < c1; ++c) support_cell_tree<K>(p, grid, c, st.bounds);
   return rep;
 }
 

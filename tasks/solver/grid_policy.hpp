@@ -107,6 +107,7 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
 template <class S> void sort_particles(SolverState<S>& st) {
   st.grid->sort(st.p);
+  st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   for (int b = 0; b < st.grid->num_blocks(); ++b) {
     BlockSlot& s = st.slots[b];
@@ -126,7 +127,6 @@ template <class S> void regrid(SolverState<S>& st, double min_width) {
   const double width = std::min(min_width, widest_cells(st));
   st.grid = std::make_unique<CellGrid<D>>(grid_region(st, width), width, st.p.size(), st.prm.block_particles);
   st.slots.assign(st.grid->num_blocks(), BlockSlot{});
-  st.bounds.assign(st.grid->num_cells() * CellGrid<D>::subcells, Bounds<D>{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
   sort_particles(st);

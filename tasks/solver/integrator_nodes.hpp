@@ -95,12 +95,7 @@ template <class S> void drift(SolverState<S>& st, int b) {
     if (p.active[i]) sums.clear(i);
   st.slots[b].active = active;
   for (int c = st.grid->block_first_cell(b); c < st.grid->block_first_cell(b + 1); ++c)
-    for (int sub = 0; sub < CellGrid<D>::subcells; ++sub) {
-      const std::uint32_t i0 = st.grid->subcell_begin(c, sub), i1 = st.grid->subcell_end(c, sub);
-      Bounds<D>& bb = st.bounds[c * CellGrid<D>::subcells + sub];
-      bb = bounds_of<K>(p, i0, i1);
-      for (std::uint32_t i = i0; i < i1; ++i) bb.active += p.active[i];
-    }
+    bound_cell_tree<K>(p, *st.grid, c, st.bounds, true);
 }
 
 // Ends the force sums and closes the steps that end now: half a kick over the step just taken.

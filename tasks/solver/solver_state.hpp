@@ -1,6 +1,6 @@
 #pragma once
 // Everything a solver holds, for one scheme S (a Scheme<K> of schemes/<name>/scheme.hpp): the
-// particles, the scheme, the time bins, the cell grid with its sub-cell bounds, the blocks'
+// particles, the scheme, the time bins, the cell grid with its tree nodes' bounds, the blocks'
 // slots, and the context of the fire in progress. The solver's parts (node bodies, grid policy,
 // diagnostics, checkpoints) are functions of it.
 #include <cstdint>
@@ -31,7 +31,7 @@ template <class S> struct SolverState {
   S scheme;
   TimeBins clock;
   std::unique_ptr<CellGrid<D>> grid;
-  std::vector<Bounds<D>> bounds;             // per sub-cell: written by drift (boxes) and ghost (supports)
+  std::vector<Bounds<D>> bounds;             // per tree node: written by drift (boxes) and ghost (supports)
   std::vector<BlockSlot> slots;
   std::vector<std::vector<int>> neighbours;  // the blocks within one block of each block
   std::vector<std::uint8_t> active_before;   // blocks active in the last step (they open new steps)

@@ -123,12 +123,10 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
   tasks::CellGrid<D> grid(region, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(p);
   const double conduction_alpha = Conduction ? 1.0 : 0.0;
-  // What a step does: boxes and supports per sub-cell, then all density tasks, then (the force
+  // What a step does: boxes and supports per tree node, then all density tasks, then (the force
   // reads rho) all force tasks.
-  std::vector<tasks::Bounds<D>> bounds(grid.num_cells() * tasks::CellGrid<D>::subcells);
-  for (int c = 0; c < grid.num_cells(); ++c)
-    for (int s = 0; s < tasks::CellGrid<D>::subcells; ++s)
-      bounds[c * tasks::CellGrid<D>::subcells + s] = tasks::bounds_of<K>(p, grid.subcell_begin(c, s), grid.subcell_end(c, s));
+  std::vector<tasks::Bounds<D>> bounds(grid.node_count());
+  for (int c = 0; c < grid.num_cells(); ++c) tasks::bound_cell_tree<K>(p, grid, c, bounds, false);
   for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(density<K, true>(p), grid, bounds, task, false);
   for (const auto& task : grid.pair_tasks())
     tasks::pair_task_loop(force<K, true, Conduction>(p, conduction_alpha), grid, bounds, task, false);
