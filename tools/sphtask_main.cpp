@@ -122,6 +122,7 @@ class Progress {
   void step(const sphtask::StepInfo& s) {
     step_seconds_ += s.wall_seconds;
     updates_ += s.updates;
+    h_recomputed_ += s.h_recomputed;
     ++steps_;
     if (s.h_capped > 0)
       fmt::print(stderr, "sphtask: warning: step {}: {} particles could not reach their target h within the cells "
@@ -144,6 +145,9 @@ class Progress {
     fmt::print("done: {} steps to t = {:.6g} in {:.3f} s ({:.3f} s in steps): {:.3e} particle-updates/s on {} threads\n",
                steps_, e.time(), total_seconds, step_seconds_,
                step_seconds_ > 0 ? static_cast<double>(updates_) / step_seconds_ : 0.0, threads);
+    // Counts that do not depend on the machine: the work done, to compare runs and codes by.
+    fmt::print("work: {} particle updates, {} densities recomputed by the h iteration ({:.2f} per update)\n",
+               updates_, h_recomputed_, updates_ > 0 ? static_cast<double>(h_recomputed_) / updates_ : 0.0);
     fmt::print("memory: peak {:.1f} MiB ({:.0f} bytes/particle), particle arrays {:.1f} MiB ({:.0f} bytes/particle)\n",
                m.peak_rss_bytes / 1048576.0, m.peak_rss_bytes / n, m.particle_bytes / 1048576.0,
                m.particle_bytes / n);
@@ -161,6 +165,7 @@ class Progress {
   bool quiet_;
   std::int64_t steps_ = 0;
   std::uint64_t updates_ = 0;
+  std::uint64_t h_recomputed_ = 0;
   double step_seconds_ = 0;
   std::chrono::steady_clock::time_point last_{};
 };

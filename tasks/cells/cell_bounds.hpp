@@ -15,14 +15,31 @@ template <int D> struct Bounds {
   std::array<double, D> lo, hi;  // bounding box of the positions (lo > hi when empty)
   double support = 0;            // largest kernel support gamma_K h
   int active = 0;                // particles active in this fire (individual time steps)
+  // The same of the active particles alone (with time bins): an inactive particle meets only
+  // active ones, so a node without active particles needs only this much of the other.
+  std::array<double, D> active_lo, active_hi;
+  double active_support = 0;
 };
+
+template <int D> void make_empty(std::array<double, D>& lo, std::array<double, D>& hi) {
+  lo.fill(std::numeric_limits<double>::infinity());
+  hi.fill(-std::numeric_limits<double>::infinity());
+}
+
+template <int D> void extend(std::array<double, D>& lo, std::array<double, D>& hi, const std::array<double, D>& olo,
+                             const std::array<double, D>& ohi) {
+  for (int d = 0; d < D; ++d) {
+    lo[d] = std::min(lo[d], olo[d]);
+    hi[d] = std::max(hi[d], ohi[d]);
+  }
+}
 
 // Bounding box of particles [begin, end); support from their h.
 template <class K> Bounds<K::dim> bounds_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
   constexpr int D = K::dim;
   Bounds<D> b;
-  b.lo.fill(std::numeric_limits<double>::infinity());
-  b.hi.fill(-std::numeric_limits<double>::infinity());
+  make_empty<D>(b.lo, b.hi);
+  make_empty<D>(b.active_lo, b.active_hi);
   double h_max = 0;
   for (std::uint32_t i = begin; i < end; ++i) {
     for (int d = 0; d < D; ++d) {
@@ -41,8 +58,17 @@ template <class K> double support_of(const CoreFields& p, std::uint32_t begin, s
   return physics::kernel_gamma<K> * h_max;
 }
 
+// The largest kernel support of the active particles of [begin, end).
+template <class K> double active_support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
+  double h_max = 0;
+  for (std::uint32_t i = begin; i < end; ++i)
+    if (p.active[i]) h_max = std::max(h_max, p.h[i]);
+  return physics::kernel_gamma<K> * h_max;
+}
+
 // The bounds of cell c's tree nodes: leaves from their particles, parents from their children
-// (a reverse pass meets children first). Active: also count the particles flagged active.
+// (a reverse pass meets children first). Active: also the count, box and support of the particles
+// flagged active.
 template <class K>
 void bound_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, std::vector<Bounds<K::dim>>& bounds,
                      bool active) {
@@ -52,18 +78,25 @@ void bound_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, s
     Bounds<D>& b = bounds[k];
     if (t.leaf()) {
       b = bounds_of<K>(p, t.begin, t.end);
-      if (active)
-        for (std::uint32_t i = t.begin; i < t.end; ++i) b.active += p.active[i];
+      if (!active) continue;
+      for (std::uint32_t i = t.begin; i < t.end; ++i) {
+        if (!p.active[i]) continue;
+        ++b.active;
+        for (int d = 0; d < D; ++d) {
+          b.active_lo[d] = std::min(b.active_lo[d], p.x[d][i]);
+          b.active_hi[d] = std::max(b.active_hi[d], p.x[d][i]);
+        }
+      }
+      b.active_support = active_support_of<K>(p, t.begin, t.end);
       continue;
     }
     b = bounds[t.first_child];
     for (std::uint32_t ch = t.first_child + 1; ch < t.first_child + t.children; ++ch) {
       const Bounds<D>& o = bounds[ch];
-      for (int d = 0; d < D; ++d) {
-        b.lo[d] = std::min(b.lo[d], o.lo[d]);
-        b.hi[d] = std::max(b.hi[d], o.hi[d]);
-      }
+      extend<D>(b.lo, b.hi, o.lo, o.hi);
+      extend<D>(b.active_lo, b.active_hi, o.active_lo, o.active_hi);
       b.support = std::max(b.support, o.support);
+      b.active_support = std::max(b.active_support, o.active_support);
       b.active += o.active;
     }
   }
@@ -75,34 +108,52 @@ template <class K>
 void support_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, std::vector<Bounds<K::dim>>& bounds) {
   for (std::uint32_t k = grid.root(c + 1); k-- > grid.root(c);) {
     const TreeNode& t = grid.node(k);
-    double support = 0;
-    if (t.leaf()) support = support_of<K>(p, t.begin, t.end);
-    for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch)
+    double support = 0, active_support = 0;
+    if (t.leaf()) {
+      support = support_of<K>(p, t.begin, t.end);
+      if (bounds[k].active > 0) active_support = active_support_of<K>(p, t.begin, t.end);
+    }
+    for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch) {
       support = std::max(support, bounds[ch].support);
+      active_support = std::max(active_support, bounds[ch].active_support);
+    }
     bounds[k].support = support;
+    bounds[k].active_support = active_support;
   }
 }
 
 // Squared distance from point x to box b (called per particle and sub-cell pair: kept branch-free).
-template <int D> [[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const Bounds<D>& b) {
+template <int D>
+[[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const std::array<double, D>& lo,
+                                          const std::array<double, D>& hi) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double below = b.lo[d] - x[d], above = x[d] - b.hi[d];
-    const double out = std::max(std::max(below, above), 0.0);
+    const double out = std::max(std::max(lo[d] - x[d], x[d] - hi[d]), 0.0);
     g += out * out;
   }
   return g;
 }
 
+template <int D> [[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const Bounds<D>& b) {
+  return gap2<D>(x, b.lo, b.hi);
+}
+
 // Squared distance between box a and box b moved by shift.
 template <int D>
-[[gnu::always_inline]] inline double gap2(const Bounds<D>& a, const Bounds<D>& b, const std::array<double, D>& shift) {
+[[gnu::always_inline]] inline double gap2(const std::array<double, D>& alo, const std::array<double, D>& ahi,
+                                          const std::array<double, D>& blo, const std::array<double, D>& bhi,
+                                          const std::array<double, D>& shift) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double out = std::max(std::max(b.lo[d] + shift[d] - a.hi[d], a.lo[d] - b.hi[d] - shift[d]), 0.0);
+    const double out = std::max(std::max(blo[d] + shift[d] - ahi[d], alo[d] - bhi[d] - shift[d]), 0.0);
     g += out * out;
   }
   return g;
+}
+
+template <int D>
+[[gnu::always_inline]] inline double gap2(const Bounds<D>& a, const Bounds<D>& b, const std::array<double, D>& shift) {
+  return gap2<D>(a.lo, a.hi, b.lo, b.hi, shift);
 }
 
 }  // namespace sphtask::tasks

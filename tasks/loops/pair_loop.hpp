@@ -65,6 +65,14 @@ template <class I> [[gnu::always_inline]] inline bool out_of_reach(const std::ar
   return far && gap2<I::dim>(xi, *far) >= std::max(Hi2, I::j_support ? far->support * far->support : 0.0);
 }
 
+// The same for an inactive particle, which meets only far's active particles (time bins).
+template <class I>
+[[gnu::always_inline]] inline bool out_of_active_reach(const std::array<double, I::dim>& xi, double Hi2,
+                                                       const Bounds<I::dim>& far) {
+  const double s2 = I::j_support ? far.active_support * far.active_support : 0.0;
+  return gap2<I::dim>(xi, far.active_lo, far.active_hi) >= std::max(Hi2, s2);
+}
+
 template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t i, const std::array<double, I::dim>& shift) {
   std::array<double, I::dim> xi;
   for (int d = 0; d < I::dim; ++d) xi[d] = it.x[d][i] - shift[d];
@@ -83,6 +91,7 @@ void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>
     if (out_of_reach<I>(xi, Hi2, far)) continue;
     const bool active_i = it.active(i);
     if (!I::symmetric && !active_i) continue;
+    if (!active_i && far && out_of_active_reach<I>(xi, Hi2, *far)) continue;
     auto acc = it.begin(i);
     pair_row(it, i, xi, Hi2, active_i, acc, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell);
     if (active_i) it.end(i, acc);
@@ -166,6 +175,14 @@ template <int D, class F> class LeafPairs {
     if (bins_ && ba.active == 0 && bb.active == 0) return;
     const double reach = std::max(ba.support, bb.support);
     if (gap2<D>(ba, bb, shift) >= reach * reach) return;
+    // With one side inactive, only its pairs with the other side's active particles count.
+    if (bins_ && ba.active == 0) {
+      const double r = std::max(ba.support, bb.active_support);
+      if (gap2<D>(ba.lo, ba.hi, bb.active_lo, bb.active_hi, shift) >= r * r) return;
+    } else if (bins_ && bb.active == 0) {
+      const double r = std::max(ba.active_support, bb.support);
+      if (gap2<D>(ba.active_lo, ba.active_hi, bb.lo, bb.hi, shift) >= r * r) return;
+    }
     const TreeNode& ta = grid_.node(ka);
     const TreeNode& tb = grid_.node(kb);
     if (!ta.leaf()) {

@@ -34,6 +34,9 @@ sphtask_cli_test(cli_time_bins time_bins.py)
 # --timeline / --dump-graph on a tiny Sod tube: one row per DOT node per step, t1 >= t0, threads in range,
 # every edge's order respected; tools/plot_timeline's critical path <= the step's span, PNG written.
 sphtask_cli_test(cli_timeline timeline.py)
+# tools/scaling's predicted speedups: the list scheduler on hand-built DAGs (chain, independent nodes,
+# diamond, priority), its bounds on a recorded timeline, --predict's table and errors, --predict-from-run.
+sphtask_cli_test(cli_scaling_predict scaling_predict.py)
 # Trying to break it (issue "Nothing lost, nothing silent"): tiny and huge h, clumps in large boxes,
 # checkpoint schedules, file-size limits, threads that cannot start, damaged checkpoints, replaced
 # results, two runs in one directory, restart semantics, output counts, fsync, input problems.
