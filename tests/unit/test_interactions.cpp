@@ -4,10 +4,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "../support/brute_force.hpp"
 #include "../support/random_particles.hpp"
 #include "tasks/cells/cell_grid.hpp"
+#include "tasks/cells/cell_tree.hpp"
 #include "tasks/loops/density_interaction.hpp"
 #include "tasks/loops/pair_loop.hpp"
 #include "tasks/schemes/gadget2/scheme.hpp"
@@ -152,7 +154,84 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
   CHECK(pairs > n / 2);
 }
 
+// With time bins the loops skip whatever cannot reach an active particle (node pairs, leaves and
+// rows, by the active particles' own boxes and supports): the active particles' sums must be
+// those of the loop over all particles, bit for bit, and the inactive ones' left as they were.
+// Half the particles sit in a clump a tenth across, with h a tenth as large, so the cells (sized
+// for the largest h) hold trees several levels deep; the active ones are dense on one side.
+template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
+  constexpr int D = K::dim;
+  const std::array<double, 3> box{1, 1, 1};
+  Store base = test::random_particles<D>(n, box, seed);
+  for (std::size_t i = 0; i < n / 2; ++i) {
+    for (int d = 0; d < D; ++d) base.x[d][i] = 0.45 + 0.1 * base.x[d][i];
+    base.h[i] *= 0.1;
+  }
+  clear_outputs<D>(base);
+  const double h_max = *std::max_element(base.h.begin(), base.h.end());
+  tasks::CellGrid<D> grid(tasks::GridRegion{{}, box, true}, physics::kernel_gamma<K> * h_max, n, 64);
+  grid.sort(base);
+  std::uint32_t most = 0;
+  for (int c = 0; c < grid.num_cells(); ++c) most = std::max(most, grid.cell_end(c) - grid.cell_begin(c));
+  CHECK(most > (1u << D) * tasks::leaf_particles);  // a tree deeper than the one split every cell gets
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::size_t active = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    base.active[i] = uni(rng) < (base.x[0][i] < 0.5 ? 0.3 : 0.02);
+    active += base.active[i];
+  }
+  REQUIRE(active > n / 20);
+  REQUIRE(active < n / 2);
+
+  auto bounds_of = [&](const Store& p, bool bins) {
+    std::vector<tasks::Bounds<D>> b(grid.node_count());
+    for (int c = 0; c < grid.num_cells(); ++c) tasks::bound_cell_tree<K>(p, grid, c, b, bins);
+    return b;
+  };
+  auto same_density = [](const Store& a, const Store& b, std::size_t i) {
+    bool same = a.rho[i] == b.rho[i] && a.rho_dh[i] == b.rho_dh[i] && a.wcount[i] == b.wcount[i] &&
+                a.wcount_dh[i] == b.wcount_dh[i] && a.div_v[i] == b.div_v[i];
+    for (int d = 0; d < 3; ++d) same = same && a.curl_v[d][i] == b.curl_v[d][i];
+    return same;
+  };
+  auto same_force = [](const Store& a, const Store& b, std::size_t i) {
+    bool same = a.Adot[i] == b.Adot[i] && a.v_sig[i] == b.v_sig[i];
+    for (int d = 0; d < 3; ++d) same = same && a.a[d][i] == b.a[d][i];
+    return same;
+  };
+
+  // Density: all particles, then with bins.
+  Store all = base, bins = base;
+  const auto all_bounds = bounds_of(all, false);
+  for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(density<K, true>(all), grid, all_bounds, task, false);
+  const auto bin_bounds = bounds_of(bins, true);
+  for (const auto& task : grid.pair_tasks())
+    tasks::pair_task_loop(tasks::DensityInteraction<K, true, true, true>(bins), grid, bin_bounds, task, true);
+  std::size_t with_neighbours = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    REQUIRE(same_density(bins, base.active[i] ? all : base, i));
+    with_neighbours += base.active[i] && all.wcount[i] > 0;
+  }
+  CHECK(with_neighbours > active / 2);
+
+  // Force, from the same density results.
+  Store all_f = all, bins_f = all;
+  for (const auto& task : grid.pair_tasks())
+    tasks::pair_task_loop(force<K, true, false>(all_f, 0.0), grid, all_bounds, task, false);
+  const tasks::gadget2::ForceTerms<K, false> terms(bins_f, physics::ViscosityParams{3.0}, 0.0);
+  const tasks::gadget2::Force<K, true, false, true> bin_force{bins_f, bins_f.Adot, tasks::LimiterParams{}, terms};
+  for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(bin_force, grid, bin_bounds, task, true);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE(same_force(bins_f, base.active[i] ? all_f : all, i));
+}
+
 }  // namespace
+
+TEST_CASE("with time bins the active particles' sums are those of the loop over all, bit for bit") {
+  using namespace physics;
+  SUBCASE("2D") { bins_equal_all_active<CubicSpline<2>>(3000, 11); }
+  SUBCASE("3D") { bins_equal_all_active<CubicSpline<3>>(6000, 12); }
+}
 
 TEST_CASE("a symmetric interaction equals two one-sided ones, bit for bit") {
   using namespace physics;
