@@ -44,6 +44,19 @@ square  L1_P_rel = mean |P - 2.5| / 2.5 over all particles;
         corner_gap = mean over the square's four corners of the distance from the corner to the
           nearest dense particle, in dense lattice spacings 1/res (1/sqrt 2 = 0.707 initially; it
           grows as the corners round off), corner_gap_max the largest of the four.
+clump   make_clump.py's cold clump at rest in pressure equilibrium (P0 = 1, --P0) with a hot ambient
+        gas (density 1): the exact solution is the initial state. Snapshots: the earliest (the scenes
+        write t = 0 and the end) defines the clump, the latest is scored (one snapshot: both). The
+        clump's particles: u below sqrt(u_min u_max) in the earliest snapshot, which must be exactly
+        IDs n_ambient+1..N (make_clump.py writes the ambient first); its radius R_clump = the largest
+        initial distance of a clump particle from the centre + half the clump's initial spacing
+        (m/rho)^(1/D) (median; the edge of the outermost lattice cells).
+        L1_P = mean over all particles of |P / P0 - 1| (per particle; the masses are equal, so this is
+          also the mass-weighted mean); L1_P_clump, L1_P_ambient the same over each phase; L1_P_initial
+          over the earliest snapshot (SPH's smoothed density at the contact: not 0 at t = 0);
+        v_rms = sqrt(mean |v|^2) over all particles / the ambient sound speed sqrt(gamma P0 / 1)
+          (gamma: --gamma, default 5/3), v_max the largest |v| over it;
+        f_in = fraction of the clump's particles within R_clump of the centre (1 initially).
 """
 import argparse
 import json
@@ -64,7 +77,7 @@ import sedov  # noqa: E402
 
 SOD = (1.0, 0.0, 1.0, 0.125, 0.0, 0.1)  # rhoL, uL, pL, rhoR, uR, pR
 KH_SIGMA = 4 * np.pi * 1.0 * np.sqrt(2.0 * 1.0) / 3.0
-SCENES = ("sod", "sedov", "noh", "gresho", "kh", "square")
+SCENES = ("sod", "sedov", "noh", "gresho", "kh", "square")  # those tools/plot.py draws (not clump)
 
 
 # ---------------------------------------------------------------- reading and geometry
@@ -306,6 +319,45 @@ def score_square(snap):
             "corner_gap_max": float(np.max(gaps))}
 
 
+def by_id(snap, key):
+    """snap[key] ordered by particle ID (1..N)."""
+    return snap[key][np.argsort(snap["ids"], kind="stable")]
+
+
+def score_clump(snaps, P0=1.0, gamma=5 / 3):
+    snaps = sorted(snaps, key=lambda s: s["t"])
+    s0, s1 = snaps[0], snaps[-1]
+    for s in (s0, s1):
+        need(s, "ids", "u", "m")
+    N, D = len(s1["rho"]), s1["dim"]
+    if len(s0["rho"]) != N:
+        raise ValueError(f"{s0['path']} has {len(s0['rho'])} particles, {s1['path']} {N}")
+    for s in (s0, s1):
+        if not np.array_equal(np.sort(s["ids"]), np.arange(1, N + 1)):
+            raise ValueError(f"{s['path']}: ParticleIDs are not 1..N (not a make_clump.py IC)")
+    u0 = by_id(s0, "u")
+    cold = u0 < np.sqrt(u0.min() * u0.max())
+    n_amb = int(N - cold.sum())
+    if not 0 < n_amb < N or not np.all(cold[n_amb:]) or np.any(cold[:n_amb]):
+        raise ValueError(f"{s0['path']}: the cold particles are not IDs n_ambient+1..N as make_clump.py "
+                         "writes them (give the t = 0 snapshot first)")
+    _, r0 = offsets(s0)
+    r0 = by_id(dict(s0, r=r0), "r")
+    spacing = float(np.median(by_id(s0, "m")[n_amb:] / by_id(s0, "rho")[n_amb:])) ** (1.0 / D)
+    R = float(r0[n_amb:].max()) + 0.5 * spacing
+    _, r1 = offsets(s1)
+    r1 = by_id(dict(s1, r=r1), "r")
+    dP = np.abs(by_id(s1, "P") / P0 - 1.0)
+    speed = np.linalg.norm(s1["v"][:, :D], axis=1)
+    c = np.sqrt(gamma * P0 / 1.0)
+    return {"t": s1["t"], "n": N, "n_ambient": n_amb, "n_clump": N - n_amb, "R_clump": R,
+            "L1_P": float(dP.mean()), "L1_P_clump": float(dP[n_amb:].mean()),
+            "L1_P_ambient": float(dP[:n_amb].mean()),
+            "L1_P_initial": float(np.mean(np.abs(s0["P"] / P0 - 1.0))),
+            "v_rms": float(np.sqrt(np.mean(speed ** 2)) / c), "v_max": float(speed.max() / c), "c_ambient": c,
+            "f_in": float(np.mean(r1[n_amb:] <= R))}
+
+
 # ---------------------------------------------------------------- command line
 
 class Parser(argparse.ArgumentParser):
@@ -322,10 +374,12 @@ def build_parser():
     p = {}
     for name, help_ in (("sod", "Sod shock tube"), ("sedov", "Sedov-Taylor blast (2D/3D)"),
                         ("noh", "Noh implosion (2D/3D)"), ("gresho", "Gresho-Chan vortex"),
-                        ("kh", "Kelvin-Helmholtz growth rate"), ("square", "Saitoh & Makino square")):
+                        ("kh", "Kelvin-Helmholtz growth rate"), ("square", "Saitoh & Makino square"),
+                        ("clump", "dense clump in pressure equilibrium")):
         p[name] = sub.add_parser(name, help=help_, parents=[common],
                                  description=f"{help_}; the figures are defined in score.py --help")
-        p[name].add_argument("snapshot", nargs="+", help="snapshot file" + ("s" if name == "kh" else ""))
+        p[name].add_argument("snapshot", nargs="+", help={"kh": "snapshot files", "clump": (
+            "snapshot files: the earliest defines the clump, the latest is scored")}.get(name, "snapshot file"))
         if name not in ("gresho", "kh", "square"):
             p[name].add_argument("--gamma", type=parse_gamma, default=5 / 3, help="adiabatic index (default 5/3)")
     p["sod"].add_argument("--x0", type=float, default=0.5, help="initial discontinuity (default 0.5)")
@@ -335,6 +389,7 @@ def build_parser():
     p["sedov"].add_argument("--P0", type=float, default=1e-6, help="ambient pressure (default 1e-6)")
     p["sedov"].add_argument("--bin", type=float, default=None,
                             help="radial bin width for the peak and front radius (default half the mean spacing)")
+    p["clump"].add_argument("--P0", type=float, default=1.0, help="the equilibrium pressure (default 1)")
     p["gresho"].add_argument("--bin", type=float, default=0.02, help="radial bin width (default 0.02)")
     p["kh"].add_argument("--window", type=float, nargs=2, default=(0.1, 0.5), metavar=("T0", "T1"),
                          help="fit window in time (default 0.1 0.5)")
@@ -344,8 +399,12 @@ def build_parser():
 def run(a):
     if a.scene == "kh":
         return score_kh([read_snapshot(s) for s in a.snapshot], tuple(a.window))
+    if a.scene == "clump":
+        if not a.P0 > 0:
+            raise ValueError(f"--P0 must be > 0, got {a.P0}")
+        return score_clump([read_snapshot(s) for s in a.snapshot], a.P0, a.gamma)
     if len(a.snapshot) != 1:
-        raise ValueError(f"{a.scene} takes one snapshot, got {len(a.snapshot)} (only kh takes several)")
+        raise ValueError(f"{a.scene} takes one snapshot, got {len(a.snapshot)} (only kh and clump take several)")
     snap = read_snapshot(a.snapshot[0])
     if a.scene == "sod":
         if a.xmin >= a.xmax:

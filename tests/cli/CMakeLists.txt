@@ -27,6 +27,8 @@ sphtask_cli_test(cli_swift_t0 swift_t0.py)
 sphtask_cli_test(cli_sod_convergence sod_convergence.py)
 # The second scheme through the same graph: density-energy SPH on the same tubes and bounds.
 sphtask_cli_test(cli_sod_density_energy sod_convergence.py density_energy)
+# tools/score.py clump on synthetic snapshots: equilibrium scores 0, a perturbed state does not; report's work: line.
+sphtask_cli_test(cli_score_clump score_clump.py)
 # Hard cases through tools/scenes/*.yml: Sedov 3D (energy, front radius), Noh 2D plateau, square, Gresho, KH growth.
 sphtask_cli_test(cli_hard_cases hard_cases.py)
 # Individual time steps on Sedov 3D: energy, front, saved updates; the limiter on against off.
