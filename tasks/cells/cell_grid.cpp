@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "tasks/cells/neighbour_offsets.hpp"
 
 namespace sphtask::tasks {
@@ -172,8 +175,35 @@ template <int D> void CellGrid<D>::build_pair_tasks() {
       }
 }
 
+namespace {
+
+// Bit k of q (k < 60 / D) moved to bit D k, the bits between left 0 ("magic numbers" spreading;
+// the re-sort computes one path per particle, and the loop over 60 bits was most of its time).
+template <int D> std::uint64_t spread_bits(std::uint64_t x) {
+  if constexpr (D == 1) {
+    return x;
+  } else if constexpr (D == 2) {
+    x &= 0xffffffffULL;
+    x = (x | x << 16) & 0x0000ffff0000ffffULL;
+    x = (x | x << 8) & 0x00ff00ff00ff00ffULL;
+    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0fULL;
+    x = (x | x << 2) & 0x3333333333333333ULL;
+    return (x | x << 1) & 0x5555555555555555ULL;
+  } else {
+    x &= 0x1fffffULL;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    return (x | x << 2) & 0x1249249249249249ULL;
+  }
+}
+
+}  // namespace
+
 template <int D> std::pair<int, std::uint64_t> CellGrid<D>::locate(const std::array<double, 3>& x) const {
   constexpr int L = max_tree_depth<D>;
+  constexpr double two_to_L = static_cast<double>(std::uint64_t{1} << L);  // a power of 2: the product is exact
   std::array<int, D> c;
   std::array<std::uint64_t, D> q;
   for (int d = 0; d < D; ++d) {
@@ -181,12 +211,12 @@ template <int D> std::pair<int, std::uint64_t> CellGrid<D>::locate(const std::ar
     c[d] = static_cast<int>(std::clamp(f, 0.0, n_[d] - 1.0));
     // the position inside the cell on a 2^L grid (scaling by 2^L is exact, so the first digit
     // is the half-width sub-cell: f - c >= 0.5)
-    const double g = std::ldexp(std::clamp(f - c[d], 0.0, 1.0), L);
+    const double g = std::clamp(f - c[d], 0.0, 1.0) * two_to_L;
     q[d] = std::min(static_cast<std::uint64_t>(g), (std::uint64_t{1} << L) - 1);
   }
+  // Interleaved: bit `level` of q[d] goes to bit level * D + d (the coarsest level on top).
   std::uint64_t path = 0;
-  for (int level = L - 1; level >= 0; --level)
-    for (int d = D - 1; d >= 0; --d) path = (path << 1) | ((q[d] >> level) & 1);
+  for (int d = 0; d < D; ++d) path |= spread_bits<D>(q[d]) << d;
   return {cell_id(c), path};
 }
 
@@ -196,22 +226,25 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   std::vector<std::uint32_t> cell(n);
   std::vector<std::uint64_t> path(n);
   cell_start_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
-    if (region_.periodic)
-      for (int d = 0; d < D; ++d) {
-        // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
-        const double L = region_.size[d];
-        double& xd = x[d][i];
-        xd -= L * std::floor(xd / L);
-        if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
-        xi[d] = xd;
-      }
-    const auto [c, p] = locate(xi);
-    cell[i] = static_cast<std::uint32_t>(c);
-    path[i] = p;
-    ++cell_start_[c + 1];
-  }
+  // Each particle on its own (in parallel: the same result for any thread count), then the counts.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
+      if (region_.periodic)
+        for (int d = 0; d < D; ++d) {
+          // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
+          const double L = region_.size[d];
+          double& xd = x[d][i];
+          xd -= L * std::floor(xd / L);
+          if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
+          xi[d] = xd;
+        }
+      const auto [c, p] = locate(xi);
+      cell[i] = static_cast<std::uint32_t>(c);
+      path[i] = p;
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell[i] + 1];
   for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Stable counting sort by cell, then each cell's tree sorts its particles further.
   std::vector<std::uint32_t> order(n), next(cell_start_.begin(), cell_start_.end() - 1);
