@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "tasks/solver/diagnostics.hpp"
@@ -113,9 +114,10 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 template <class S> void sort_particles(SolverState<S>& st) {
   const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
   const std::vector<Column*> columns = st.p.columns();
-  tbb::parallel_for(std::size_t{0}, columns.size(), [&](std::size_t k) {
-    Column scratch;
-    std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, columns.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    Column scratch;  // each column's old storage is the next one's scratch: one allocation per chunk
+    for (std::size_t k = r.begin(); k < r.end(); ++k)
+      std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
   });
   st.p.permute_integers(order);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
