@@ -5,9 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "tasks/cells/neighbour_offsets.hpp"
 
 namespace sphtask::tasks {
@@ -226,25 +223,22 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   std::vector<std::uint32_t> cell(n);
   std::vector<std::uint64_t> path(n);
   cell_start_.assign(cells + 1, 0);
-  // Each particle on its own (in parallel: the same result for any thread count), then the counts.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
-      if (region_.periodic)
-        for (int d = 0; d < D; ++d) {
-          // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
-          const double L = region_.size[d];
-          double& xd = x[d][i];
-          xd -= L * std::floor(xd / L);
-          if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
-          xi[d] = xd;
-        }
-      const auto [c, p] = locate(xi);
-      cell[i] = static_cast<std::uint32_t>(c);
-      path[i] = p;
-    }
-  });
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell[i] + 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
+    if (region_.periodic)
+      for (int d = 0; d < D; ++d) {
+        // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
+        const double L = region_.size[d];
+        double& xd = x[d][i];
+        xd -= L * std::floor(xd / L);
+        if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
+        xi[d] = xd;
+      }
+    const auto [c, p] = locate(xi);
+    cell[i] = static_cast<std::uint32_t>(c);
+    path[i] = p;
+    ++cell_start_[c + 1];
+  }
   for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Stable counting sort by cell, then each cell's tree sorts its particles further.
   std::vector<std::uint32_t> order(n), next(cell_start_.begin(), cell_start_.end() - 1);

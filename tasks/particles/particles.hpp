@@ -153,11 +153,6 @@ template <class SchemeFields> struct ParticleStore : CoreFields, SchemeFields {
     });
   }
 
-  // One column reordered, with scratch as its new storage (the old one is left in scratch).
-  static void permute_column(Column& col, std::span<const std::uint32_t> order, Column& scratch) {
-    gather(col, order, scratch);
-  }
-
   // Bytes held by the field arrays, for the memory report.
   std::size_t bytes() const {
     std::size_t b = 0;

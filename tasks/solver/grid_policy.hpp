@@ -8,10 +8,6 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
-#include <vector>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "tasks/solver/diagnostics.hpp"
 #include "tasks/solver/integrator_nodes.hpp"
@@ -109,17 +105,8 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 }
 
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
-// The particles re-sorted into the cells (columns reordered in parallel: the result does not
-// depend on the thread count).
 template <class S> void sort_particles(SolverState<S>& st) {
-  const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
-  const std::vector<Column*> columns = st.p.columns();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, columns.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    Column scratch;  // each column's old storage is the next one's scratch: one allocation per chunk
-    for (std::size_t k = r.begin(); k < r.end(); ++k)
-      std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
-  });
-  st.p.permute_integers(order);
+  st.grid->sort(st.p);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   for (int b = 0; b < st.grid->num_blocks(); ++b) {
