@@ -21,7 +21,7 @@
 
 namespace sphtask::tasks {
 
-inline constexpr std::uint32_t checkpoint_format = 3;  // 3: the limiter's wake flag holds a bin; cell trees
+inline constexpr std::uint32_t checkpoint_format = 4;  // 3: the limiter's wake flag holds a bin; 4: cell trees
 
 // The solver's scalar state, saved byte for byte.
 struct SavedSolver {
