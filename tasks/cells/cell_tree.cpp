@@ -49,7 +49,7 @@ void build_cell_tree(std::uint32_t begin, std::uint32_t end, std::uint64_t* path
                      std::vector<std::uint32_t>& order_tmp) {
   const std::size_t root = nodes.size();
   nodes.push_back({begin, end, 0, 0});
-  if (end > begin) split_node<D>(root, 0, path, order, nodes, path_tmp, order_tmp);
+  if (end - begin > leaf_particles) split_node<D>(root, 0, path, order, nodes, path_tmp, order_tmp);
 }
 
 template void build_cell_tree<1>(std::uint32_t, std::uint32_t, std::uint64_t*, std::uint32_t*, std::vector<TreeNode>&,

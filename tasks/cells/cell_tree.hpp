@@ -1,15 +1,14 @@
 #pragma once
 // Inside every cell, a tree of its particles (an octree in 3D, a quadtree in 2D, a binary tree in
 // 1D), so that a cell holding a dense region costs what its neighbours cost and no cell needs
-// O(n^2) candidate tests (SWIFT splits its cells the same way; Gonnet et al. 2013). A cell is
-// always split once into its 2^D half-width sub-cells; a node with more than leaf_particles is
-// split again, down to max_tree_depth. Each node is one contiguous particle range (the particles
-// are sorted by cell, then by the node path), and the children of a node are consecutive nodes
-// after it, so a reverse pass over a cell's nodes meets children before parents.
-//
-// Particles keep their relative order inside a leaf (the sort is stable at every level): where
-// no node needs a second split the particle order, the leaves and so every sum are those of the
-// one-level sub-cells the grid had before.
+// O(n^2) candidate tests (SWIFT splits its cells the same way; Gonnet et al. 2013). A node with
+// more than leaf_particles is split into its 2^D half-width children, down to max_tree_depth; a
+// cell of up to leaf_particles is one leaf (splitting it anyway made leaves of ~3 particles on
+// Sedov and the uniform box: 9 nodes per cell, and the box 1.26x slower). Each node is one
+// contiguous particle range (the particles are sorted by cell, then by the node path), and the
+// children of a node are consecutive nodes after it, so a reverse pass over a cell's nodes meets
+// children before parents. Particles keep their relative order inside a leaf (the sort is stable
+// at every level).
 #include <cstdint>
 #include <vector>
 
