@@ -123,6 +123,7 @@ class Progress {
     step_seconds_ += s.wall_seconds;
     updates_ += s.updates;
     h_recomputed_ += s.h_recomputed;
+    h_extrapolated_ += s.h_extrapolated;
     sorts_ += s.rebuilt;
     ++steps_;
     if (s.h_capped > 0)
@@ -147,9 +148,10 @@ class Progress {
                steps_, e.time(), total_seconds, step_seconds_,
                step_seconds_ > 0 ? static_cast<double>(updates_) / step_seconds_ : 0.0, threads);
     // Counts that do not depend on the machine: the work done, to compare runs and codes by.
-    fmt::print("work: {} particle updates, {} densities recomputed by the h iteration ({:.2f} per update), "
-               "{} re-sorts into cells\n",
-               updates_, h_recomputed_, updates_ > 0 ? static_cast<double>(h_recomputed_) / updates_ : 0.0, sorts_);
+    fmt::print("work: {} particle updates, {} densities recomputed by the h iteration ({:.2f} per update; {} last "
+               "Newton steps extrapolated instead), {} re-sorts into cells\n",
+               updates_, h_recomputed_, updates_ > 0 ? static_cast<double>(h_recomputed_) / updates_ : 0.0,
+               h_extrapolated_, sorts_);
     fmt::print("memory: peak {:.1f} MiB ({:.0f} bytes/particle), particle arrays {:.1f} MiB ({:.0f} bytes/particle)\n",
                m.peak_rss_bytes / 1048576.0, m.peak_rss_bytes / n, m.particle_bytes / 1048576.0,
                m.particle_bytes / n);
@@ -168,6 +170,7 @@ class Progress {
   std::int64_t steps_ = 0;
   std::uint64_t updates_ = 0;
   std::uint64_t h_recomputed_ = 0;
+  std::uint64_t h_extrapolated_ = 0;
   std::int64_t sorts_ = 0;
   double step_seconds_ = 0;
   std::chrono::steady_clock::time_point last_{};

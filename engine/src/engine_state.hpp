@@ -105,7 +105,7 @@ struct EngineState {
     dt_next = rep.dt_next;
     return {steps,         time,        rep.dt,     wall,
             rep.updated,   rep.synchronised,        rep.min_bin,
-            rep.max_bin,   rep.sorted,  rep.ghost_iterations, rep.ghost_recomputed, rep.h_capped};
+            rep.max_bin,   rep.sorted,  rep.ghost_iterations, rep.ghost_recomputed, rep.ghost_extrapolated, rep.h_capped};
   }
 
   // The scene in force: the settings, the run in progress, the IC file (a snapshot's /Parameters).

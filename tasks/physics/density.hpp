@@ -108,10 +108,29 @@ struct HBracket {
 };
 
 struct HStep {
-  double h;            // the next smoothing length to try (== the current one if converged)
+  double h;            // the next smoothing length to try, or the converged one
   bool converged;      // |h_new - h| <= tol h: keep h and its sums
   bool at_limit;       // converged only because h is pinned at h_max (too few neighbours)
+  bool extrapolated = false;  // converged at the Newton step's h: its sums by extrapolate_density()
 };
+
+// A Newton step this small is taken without summing the neighbours again: the sums are carried
+// to the new h to first order. The error of rho is c delta^2 relative for a step delta =
+// |h_new - h| / h, c ~ D (D+1) / 2 from the h^-D w(r/h) terms' second derivative (random
+// particles: c up to 6 in 2D); with delta <= sqrt(tol) / 4 (2.5e-3 at tol = 1e-4) it stays below
+// tol / 2 for c <= 8. Sedov 3D 32^3: 98% of the first passes that miss tol = 1e-4 miss it by
+// less than that, and each miss cost a second sum over the particle's neighbours; the energy
+// error stays 1.9e-3 (a limit three times larger moved it to -1.5e-3).
+inline double extrapolation_limit(double tol) { return 0.25 * std::sqrt(tol); }
+
+// The sums at h + dh to first order in dh: rho and the neighbour number density, which the
+// force and the time step read (their h-derivatives, div v and curl v are kept: they enter only
+// the grad-h factor and the viscosity switch, each through a first-order change of ~delta).
+template <int D> inline DensitySums<D> extrapolate_density(DensitySums<D> s, double dh) {
+  s.rho += s.rho_dh * dh;
+  s.wcount += s.wcount_dh * dh;
+  return s;
+}
 
 template <int D>
 inline HStep h_iteration_step(const DensitySums<D>& s, double h, HBracket& bracket, double eta,
@@ -129,12 +148,15 @@ inline HStep h_iteration_step(const DensitySums<D>& s, double h, HBracket& brack
 
   // Newton step. f' = -(1/h) sum u w_hat'(u) >= 0; with no neighbours it is zero (up to
   // round-off of either sign) and carries no information: double h.
-  double h_new = f_prime > 0 ? h - f / f_prime : (f < 0 ? 2 * h : 0.5 * h);
-  h_new = std::clamp(h_new, 0.5 * h, 2.0 * h);
+  const double h_newton = f_prime > 0 ? h - f / f_prime : (f < 0 ? 2 * h : 0.5 * h);
+  double h_new = std::clamp(h_newton, 0.5 * h, 2.0 * h);
   h_new = std::clamp(h_new, bracket.left, bracket.right);
   h_new = std::min(h_new, h_max);
 
   if (std::fabs(h_new - h) <= tol * h) return {h, true, false};
+  // A small unclamped Newton step: taken, with the sums extrapolated (see extrapolation_limit).
+  if (f_prime > 0 && h_new == h_newton && std::fabs(h_new - h) <= extrapolation_limit(tol) * h)
+    return {h_new, true, false, true};
   // Stuck on a bracket end twice in a row: bisect the bracket in volume.
   if ((h_new == bracket.left && h == bracket.left) || (h_new == bracket.right && h == bracket.right))
     h_new = std::pow(0.5 * (ipow<D>(bracket.left) + ipow<D>(bracket.right)), 1.0 / D);

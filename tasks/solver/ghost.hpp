@@ -36,9 +36,14 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
   };
   std::vector<Pending> pending;
 
-  auto finish = [&](std::uint32_t i, const DensitySums<D>& s, bool at_limit) {
+  auto finish = [&](std::uint32_t i, DensitySums<D> s, const HStep& step) {
+    if (step.extrapolated) {
+      s = extrapolate_density<D>(s, step.h - p.h[i]);
+      p.h[i] = step.h;
+      ++rep.extrapolated;
+    }
     sums.store(i, s);
-    if (at_limit && ctx.h_cell_limit < prm.h_max) ++rep.capped;
+    if (step.at_limit && ctx.h_cell_limit < prm.h_max) ++rep.capped;
     const double c = st.scheme.prepare_force(i, s, ctx.first_pass);
     if (ctx.bins) p.min_ngb_bin[i] = std::numeric_limits<std::int8_t>::max();
     for (int d = 0; d < D; ++d) p.a[d][i] = 0;
@@ -52,7 +57,7 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
       const DensitySums<D> s = end_density<K>(sums.load(i), p.m[i], p.h[i]);
       HBracket bracket;
       const HStep step = h_iteration_step<D>(s, p.h[i], bracket, prm.eta, prm.h_tolerance, h_limit);
-      if (step.converged) finish(i, s, step.at_limit);
+      if (step.converged) finish(i, s, step);
       else pending.push_back({i, c, step.h, s.wcount, bracket});
     }
   rep.max_iterations = pending.empty() ? 1 : 2;
@@ -81,7 +86,7 @@ template <bool Curl, class S> GhostReport ghost_block(SolverState<S>& st, int bl
       ++rep.recomputed;
       const HStep step = h_iteration_step<D>(s, q.h, q.bracket, prm.eta, prm.h_tolerance, h_limit);
       if (step.converged) {
-        finish(q.i, s, step.at_limit);
+        finish(q.i, s, step);
       } else {
         q.h = step.h;
         q.wcount = s.wcount;

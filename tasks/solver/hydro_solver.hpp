@@ -81,6 +81,7 @@ struct StepReport {
   int min_bin = 0, max_bin = 0;      // time bins in use after the step
   int ghost_iterations = 0;          // most density evaluations any particle needed
   std::uint64_t ghost_recomputed = 0;
+  std::uint64_t ghost_extrapolated = 0;
   std::uint64_t h_capped = 0;        // particles held at the largest h the cells allow
   bool sorted = false;               // particles re-sorted into cells before the step
 };

@@ -251,6 +251,7 @@ template <class S> class Solver final : public HydroSolver {
       if (s.slow >= 0) fail_slow(st_, s.slow, s.slow_dt);
       rep.ghost_iterations = std::max(rep.ghost_iterations, s.ghost.max_iterations);
       rep.ghost_recomputed += s.ghost.recomputed;
+      rep.ghost_extrapolated += s.ghost.extrapolated;
       rep.h_capped += s.ghost.capped;
       rep.updated += s.active;
     }

@@ -20,6 +20,12 @@ template <int D> tasks::HydroParams params(double box_side) {
   return p;
 }
 
+// The h iteration takes its last Newton step without summing again when the step is small
+// (physics::extrapolation_limit), so the sums are the kernel sums at h to second order in that
+// step. At this tolerance the step is below 2.5e-7 and its second-order error below 1e-12: the
+// tests that compare the sums with a direct kernel sum to round-off use it.
+constexpr double exact_sums_tolerance = 1e-12;
+
 // The density of a lattice particle from the kernel summed over lattice offsets directly, with
 // no cells and no tasks: the exact SPH answer for that h.
 template <int D> double lattice_kernel_sum(double h, double dx) {
@@ -38,6 +44,7 @@ template <int D> double lattice_kernel_sum(double h, double dx) {
 template <int D> double lattice_density(int n_side, double eta) {
   tasks::HydroParams prm = params<D>(1.0);
   prm.eta = eta;
+  prm.h_tolerance = exact_sums_tolerance;
   auto solver = tasks::make_hydro_solver(test::initial(test::lattice<D>(n_side, 1.0, 1.3)), prm);  // a poor guess of h
   solver->initialise();
   const test::Store q = test::particles_of(*solver);
@@ -71,9 +78,48 @@ template <int D> void h_reaches_target() {
   CHECK(worst <= prm.h_tolerance);
 }
 
+// At the default tolerance the last Newton step is mostly taken with the sums extrapolated: rho is
+// then the direct kernel sum at h to within the extrapolation's second-order error, and that
+// error really is second order in the step (halving the step quarters it).
+template <int D> void extrapolated_sums_are_second_order() {
+  using K = physics::CubicSpline<D>;
+  const std::array<double, 3> box{1, 1, 1};
+  const tasks::HydroParams prm = params<D>(1.0);
+  auto solver = tasks::make_hydro_solver(test::initial(test::random_particles<D>(D == 3 ? 3000 : 800, box, 11, 1.0)), prm);
+  const tasks::StepReport rep = solver->initialise();
+  CHECK(rep.ghost_extrapolated > 0);
+  test::Store q = test::particles_of(*solver);
+  const auto at_h = test::density_brute<K>(q, box);
+  // what physics::extrapolation_limit is chosen to guarantee: an error below half the tolerance
+  const double limit = physics::extrapolation_limit(prm.h_tolerance);
+  const double bound = 0.5 * prm.h_tolerance;
+  double worst = 0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    worst = std::max(worst, std::fabs(q.rho[i] / physics::end_density<K>(at_h[i], q.m[i], q.h[i]).rho - 1));
+  INFO("D=", D, " largest |rho / kernel sum at h - 1| ", worst, ", bound ", bound);
+  CHECK(worst <= bound);
+
+  auto extrapolation_error = [&](double delta) {
+    test::Store moved = q;
+    for (double& h : moved.h) h *= 1 + delta;
+    const auto at_moved = test::density_brute<K>(moved, box);
+    double sum = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const auto from = physics::end_density<K>(at_h[i], q.m[i], q.h[i]);
+      const double exact = physics::end_density<K>(at_moved[i], q.m[i], moved.h[i]).rho;
+      sum += std::fabs(physics::extrapolate_density<D>(from, moved.h[i] - q.h[i]).rho / exact - 1);
+    }
+    return sum;
+  };
+  const double ratio = extrapolation_error(2 * limit) / extrapolation_error(limit);
+  INFO("D=", D, " error ratio for a step twice as long ", ratio);
+  CHECK(ratio == doctest::Approx(4).epsilon(0.25));
+}
+
 template <int D> void graph_equals_brute_force() {
   const std::array<double, 3> box{1, 1, 1};
   tasks::HydroParams prm = params<D>(1.0);
+  prm.h_tolerance = exact_sums_tolerance;
   auto solver = tasks::make_hydro_solver(test::initial(test::random_particles<D>(D == 3 ? 4000 : 1000, box, 5)), prm);
   solver->initialise();
   const test::Store q = test::particles_of(*solver);
@@ -108,6 +154,12 @@ TEST_CASE("the h iteration reaches the target neighbour number to its tolerance"
   h_reaches_target<1>();
   h_reaches_target<2>();
   h_reaches_target<3>();
+}
+
+TEST_CASE("extrapolated density sums: within their second-order bound of the kernel sums at h") {
+  extrapolated_sums_are_second_order<1>();
+  extrapolated_sums_are_second_order<2>();
+  extrapolated_sums_are_second_order<3>();
 }
 
 TEST_CASE("density and force from the task graph equal the O(N^2) sums at the converged h") {

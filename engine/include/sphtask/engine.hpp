@@ -121,6 +121,7 @@ struct StepInfo {
   bool rebuilt = false;         // particles re-sorted into cells before the step
   int h_iterations = 0;         // most density evaluations any particle needed
   std::uint64_t h_recomputed = 0;  // densities recomputed by the h iteration (beyond the first)
+  std::uint64_t h_extrapolated = 0;  // last Newton steps taken without recomputing (sums extrapolated)
   std::uint64_t h_capped = 0;   // particles held below their target h by the cell size this step
                                 // (fewer neighbours than asked for; the next step re-grids)
 };
