@@ -22,11 +22,14 @@ Run run(int threads, const std::filesystem::path& dir, const std::string& scheme
   c.scheduler.threads = threads;
   c.scheduler.block_particles = 48;  // many small tasks: plenty of interleaving between threads
   Engine e = Engine::from_arrays(test::periodic_box(16, 0.5, false, 0.3), c);
-  for (int s = 0; s < 19; ++s) e.step();
+  // The threads that ran any task in any of the 20 steps: on a loaded 2-core machine one step
+  // alone can be run by two of four threads.
   e.record_timeline(true);
-  e.step();
   std::set<int> threads_used;
-  for (const TaskRecord& r : e.timeline()) threads_used.insert(r.thread);
+  for (int s = 0; s < 20; ++s) {
+    e.step();
+    for (const TaskRecord& r : e.timeline()) threads_used.insert(r.thread);
+  }
   Run out{(dir / (scheme + "_" + std::to_string(threads) + "_threads.hdf5")).string(),
           static_cast<int>(threads_used.size())};
   e.write_snapshot(out.snapshot);
