@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tasks/cells/neighbour_offsets.hpp"
+#include "tasks/graph/parallel_loop.hpp"
 
 namespace sphtask::tasks {
 
@@ -223,7 +224,8 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   std::vector<std::uint32_t> cell(n);
   std::vector<std::uint64_t> path(n);
   cell_start_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Each particle on its own (in parallel: the same result for any thread count), then the counts.
+  parallel_loop(n, 4096, [&](std::size_t i) {
     std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
     if (region_.periodic)
       for (int d = 0; d < D; ++d) {
@@ -237,8 +239,8 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
     const auto [c, p] = locate(xi);
     cell[i] = static_cast<std::uint32_t>(c);
     path[i] = p;
-    ++cell_start_[c + 1];
-  }
+  });
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell[i] + 1];
   for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Stable counting sort by cell, then each cell's tree sorts its particles further.
   std::vector<std::uint32_t> order(n), next(cell_start_.begin(), cell_start_.end() - 1);

@@ -133,9 +133,26 @@ template <class SchemeFields> struct ParticleStore : CoreFields, SchemeFields {
   // per 10^5 particles, only on the steps that re-sort.
   void permute(std::span<const std::uint32_t> order) {
     Column scratch;
+    for (Column* c : columns()) gather(*c, order, scratch);
+    permute_integers(order);
+  }
+
+  // The allocated double columns (each component of a vector field), for work spread over them.
+  std::vector<Column*> columns() {
+    std::vector<Column*> out;
     for_each_field([&](const FieldInfo&, std::span<Column* const> cols) {
-      for (Column* c : cols) gather(*c, order, scratch);
+      for (Column* c : cols)
+        if (!c->empty()) out.push_back(c);
     });
+    return out;
+  }
+
+  // One column reordered, with scratch as its new storage (the old one is left in scratch).
+  static void permute_column(Column& col, std::span<const std::uint32_t> order, Column& scratch) {
+    gather(col, order, scratch);
+  }
+
+  void permute_integers(std::span<const std::uint32_t> order) {
     for_each_integer_field([&](std::string_view, auto& col) {
       std::remove_reference_t<decltype(col)> scratch_int;
       gather(col, order, scratch_int);

@@ -8,7 +8,9 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
+#include "tasks/graph/parallel_loop.hpp"
 #include "tasks/solver/diagnostics.hpp"
 #include "tasks/solver/integrator_nodes.hpp"
 #include "tasks/solver/solver_state.hpp"
@@ -105,8 +107,15 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 }
 
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
+// The columns are reordered in parallel, each on its own (the same bits for any thread count).
 template <class S> void sort_particles(SolverState<S>& st) {
-  st.grid->sort(st.p);
+  const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
+  const std::vector<Column*> columns = st.p.columns();
+  parallel_loop(columns.size(), 1, [&](std::size_t k) {
+    Column scratch;
+    std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
+  });
+  st.p.permute_integers(order);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   for (int b = 0; b < st.grid->num_blocks(); ++b) {

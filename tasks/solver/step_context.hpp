@@ -28,8 +28,8 @@ struct StepContext {
 struct GhostReport {
   int max_iterations = 0;         // most density evaluations any particle of the block needed
   std::uint32_t recomputed = 0;   // particle-evaluations done by the gather
-  std::uint32_t extrapolated = 0; // particles whose last Newton step was taken without one
   std::uint32_t capped = 0;       // particles whose h was held at the cell limit
+  std::uint32_t extrapolated = 0; // particles whose last Newton step was taken without one
   std::int64_t failed = -1;       // first particle that did not converge (index), or -1
   double failed_h = 0, failed_wcount = 0;
 };

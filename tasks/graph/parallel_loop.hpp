@@ -1,0 +1,30 @@
+#pragma once
+// A loop over [0, n) spread over the current arena's threads, for the host-side work between two
+// fires (the re-sort). Its iterations must be independent, each writing only its own data, so
+// the result is the same for any thread count. Under TSan the loop states the edges oneTBB's
+// uninstrumented scheduler creates (tsan_annotations.hpp): the host's writes before the loop
+// happen before every iteration, and every iteration before the host goes on.
+#include <cstddef>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
+#include "tasks/graph/tsan_annotations.hpp"
+
+namespace sphtask::tasks {
+
+// Chunks of `grain` iterations (simple_partitioner: the auto partitioner's bookkeeping is
+// invisible to TSan and reads as races).
+template <class F> void parallel_loop(std::size_t n, std::size_t grain, const F& f) {
+  char before = 0, after = 0;
+  happens_before(&before);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+    happens_after(&before);
+    for (std::size_t i = r.begin(); i < r.end(); ++i) f(i);
+    happens_before(&after);
+  }, tbb::simple_partitioner{});
+  happens_after(&after);
+}
+
+}  // namespace sphtask::tasks
