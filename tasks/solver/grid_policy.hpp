@@ -115,18 +115,18 @@ template <class S> void sort_particles(SolverState<S>& st) {
     Column scratch;
     std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
   });
-  st.p.permute_integers(order);
+  parallel_loop(st.p.integer_fields(), 1, [&](std::size_t k) { st.p.permute_integer(k, order); });
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
-  for (int b = 0; b < st.grid->num_blocks(); ++b) {
+  parallel_loop(st.grid->num_blocks(), 8, [&](std::size_t b) {
     BlockSlot& s = st.slots[b];
-    const Range r = st.block_range(b);
+    const Range r = st.block_range(static_cast<int>(b));
     s.drift_since_sort = 0;
     s.predicted_to = st.clock.time;
     summarise_bins(s, st.p, r.begin, r.end);
     s.h_max = s.v_max = s.a_max = 0;
     raise_motion_bounds(st, s, r);
-  }
+  });
 }
 
 // New cells at least min_width wide (at most widest_cells()), their blocks, and the particles
