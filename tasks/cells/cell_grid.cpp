@@ -247,26 +247,12 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   for (std::size_t i = 0; i < n; ++i) order[next[cell[i]]++] = static_cast<std::uint32_t>(i);
   std::vector<std::uint64_t> sorted_path(n);
   for (std::size_t k = 0; k < n; ++k) sorted_path[k] = path[order[k]];
-  // Each cell's tree on its own (in parallel: a cell permutes only its own range), numbered from
-  // 0, then all of them in cell order.
-  std::vector<std::vector<TreeNode>> trees(cells);
-  parallel_loop(cells, 16, [&](std::size_t c) {
-    std::vector<std::uint64_t> path_tmp;
-    std::vector<std::uint32_t> order_tmp;
-    build_cell_tree<D>(cell_start_[c], cell_start_[c + 1], sorted_path.data(), order.data(), trees[c], path_tmp,
-                       order_tmp);
-  });
-  std::size_t total = 0;
-  for (const auto& t : trees) total += t.size();
   nodes_.clear();
-  nodes_.reserve(total);
+  std::vector<std::uint64_t> path_tmp;
+  std::vector<std::uint32_t> order_tmp;
   for (int c = 0; c < cells; ++c) {
-    const auto base = static_cast<std::uint32_t>(nodes_.size());
-    root_[c] = base;
-    for (TreeNode t : trees[c]) {
-      if (!t.leaf()) t.first_child += base;
-      nodes_.push_back(t);
-    }
+    root_[c] = static_cast<std::uint32_t>(nodes_.size());
+    build_cell_tree<D>(cell_start_[c], cell_start_[c + 1], sorted_path.data(), order.data(), nodes_, path_tmp, order_tmp);
   }
   root_[cells] = static_cast<std::uint32_t>(nodes_.size());
   return order;

@@ -107,15 +107,17 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 }
 
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
-// The columns are reordered in parallel, each on its own (the same bits for any thread count).
+// The columns are reordered in parallel, each on its own (the same bits for any thread count),
+// into one scratch column per worker that the host allocates and frees.
 template <class S> void sort_particles(SolverState<S>& st) {
   const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
   const std::vector<Column*> columns = st.p.columns();
+  std::vector<Column> scratch(loop_workers(), Column(order.size()));
   parallel_loop(columns.size(), 1, [&](std::size_t k) {
-    Column scratch;
-    std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch);
+    std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch[loop_worker()]);
   });
-  parallel_loop(st.p.integer_fields(), 1, [&](std::size_t k) { st.p.permute_integer(k, order); });
+  scratch.clear();
+  for (std::size_t k = 0; k < st.p.integer_fields(); ++k) st.p.permute_integer(k, order);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   parallel_loop(st.grid->num_blocks(), 8, [&](std::size_t b) {
