@@ -134,7 +134,7 @@ template <class SchemeFields> struct ParticleStore : CoreFields, SchemeFields {
   void permute(std::span<const std::uint32_t> order) {
     Column scratch;
     for (Column* c : columns()) gather(*c, order, scratch);
-    for (std::size_t k = 0; k < integer_fields(); ++k) permute_integer(k, order);
+    permute_integers(order);
   }
 
   // The allocated double columns (each component of a vector field), for work spread over them.
@@ -152,19 +152,12 @@ template <class SchemeFields> struct ParticleStore : CoreFields, SchemeFields {
     gather(col, order, scratch);
   }
 
-  // The integer column k alone (k < integer_fields()), for work spread over the columns.
-  void permute_integer(std::size_t k, std::span<const std::uint32_t> order) {
-    std::size_t at = 0;
+  // The integer columns (serial: a few small columns).
+  void permute_integers(std::span<const std::uint32_t> order) {
     for_each_integer_field([&](std::string_view, auto& col) {
-      if (at++ != k) return;
       std::remove_reference_t<decltype(col)> scratch_int;
       gather(col, order, scratch_int);
     });
-  }
-  std::size_t integer_fields() const {
-    std::size_t n = 0;
-    for_each_integer_field([&](std::string_view, const auto&) { ++n; });
-    return n;
   }
 
   // Bytes held by the field arrays, for the memory report.

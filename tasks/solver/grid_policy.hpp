@@ -117,7 +117,7 @@ template <class S> void sort_particles(SolverState<S>& st) {
     std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch[loop_worker()]);
   });
   scratch.clear();
-  for (std::size_t k = 0; k < st.p.integer_fields(); ++k) st.p.permute_integer(k, order);
+  st.p.permute_integers(order);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   parallel_loop(st.grid->num_blocks(), 8, [&](std::size_t b) {

@@ -92,7 +92,8 @@ template <class S> class Solver final : public HydroSolver {
     if (!fits(st_, m.support, m.drifted + m.this_drift)) {
       sorted = true;
       // Particles change blocks: bring every block's predictions to now.
-      parallel_loop(st_.grid->num_blocks(), 8, [&](std::size_t b) { predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit); });
+      parallel_loop(st_.grid->num_blocks(), 8,
+                    [&](std::size_t b) { predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit); });
       const double width = std::min(st_.prm.cell_margin * m.support + 2 * m.this_drift, widest_cells(st_));
       const bool same_cells = st_.prm.periodic && width == st_.grid->requested_width();  // already spanning the box
       if (!same_cells &&
