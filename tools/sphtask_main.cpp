@@ -94,7 +94,11 @@ void add_options(CLI::App& app, Options& o) {
       for (std::size_t k = 0; k < v.size(); ++k) list += (k ? "," : "") + v[k];
       o.shorthand.push_back(list + "]");
       return true;
-    }, "explicit output times  [Snapshots:output_times]")->delimiter(',');
+    }, "explicit output times  [Snapshots:output_times]")
+      ->delimiter(',')
+      // one argument (a positional parameter file may follow), split at the commas into any number
+      ->expected(1, CLI::detail::expected_max_vector_size)
+      ->allow_extra_args(false);
   app.add_option("--default-res", o.default_res, "built-in scene: particles across the tube's dense side")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));

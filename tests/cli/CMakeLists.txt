@@ -19,6 +19,12 @@ endfunction()
 
 # Bad ICs and options: exit 2, one "sphtask: error:" line naming file, dataset and particle, no output.
 sphtask_cli_test(cli_bad_input bad_input.py)
+# Options as the README writes them: --snapshot-times a,b (and before a parameter file) = output_times.
+sphtask_cli_test(cli_options options.py)
+# README.md's C++ blocks are the files of tools/examples/readme/, which the build compiles.
+sphtask_cli_test(cli_readme_blocks readme_blocks.py)
+# tools/score.py and plot.py read gamma from the snapshot: a gamma 1.4 Sod scores as with --gamma 1.4.
+sphtask_cli_test(cli_score_gamma score_gamma.py)
 # The built-in Sod tube's snapshots: SWIFT datasets, units, Description, Time, no *.tmp; yt reads them.
 sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
 # t = 0 densities, smoothing lengths, pressures, energies vs SWIFT's snapshot of the same IC (1e-4).
