@@ -225,14 +225,15 @@ def main():
     ap.add_argument("scene", choices=score.SCENES)
     ap.add_argument("snapshot", nargs="+", help="snapshot file(s); several only for kh")
     ap.add_argument("-o", "--output", required=True, help="output PNG")
-    ap.add_argument("--gamma", type=score.parse_gamma, default=5 / 3, help="adiabatic index (default 5/3)")
+    ap.add_argument("--gamma", type=score.parse_gamma, default=None,
+                    help="adiabatic index (default: the snapshot's own, /HydroScheme, else 5/3)")
     ap.add_argument("--E", type=float, default=1.0, help="sedov: blast energy (default 1)")
     a = ap.parse_args()
     if a.scene != "kh" and len(a.snapshot) != 1:
         ap.error(f"{a.scene} takes one snapshot, got {len(a.snapshot)}")
     try:
         snaps = [score.read_snapshot(p) for p in a.snapshot]
-        fig = figure(a.scene, snaps, a.gamma, a.E)
+        fig = figure(a.scene, snaps, score.snapshot_gamma(snaps[-1], a.gamma), a.E)
         fig.tight_layout()
         fig.savefig(a.output, dpi=120)
     except (ValueError, RuntimeError, OSError) as e:

@@ -55,7 +55,7 @@ clump   make_clump.py's cold clump at rest in pressure equilibrium (P0 = 1, --P0
           also the mass-weighted mean); L1_P_clump, L1_P_ambient the same over each phase; L1_P_initial
           over the earliest snapshot (SPH's smoothed density at the contact: not 0 at t = 0);
         v_rms = sqrt(mean |v|^2) over all particles / the ambient sound speed sqrt(gamma P0 / 1)
-          (gamma: --gamma, default 5/3), v_max the largest |v| over it;
+          (gamma: --gamma, default the snapshot's own), v_max the largest |v| over it;
         f_in = fraction of the clump's particles within R_clump of the centre (1 initially).
 """
 import argparse
@@ -87,7 +87,8 @@ OPTIONAL = {"m": "Masses", "u": "InternalEnergies", "A": "Entropies", "h": "Smoo
 
 
 def read_snapshot(path):
-    """dict t, box (3), dim, x (N x 3), v (N x 3), rho, P, and m, u, A, h, ids where present."""
+    """dict t, box (3), dim, x (N x 3), v (N x 3), rho, P, and m, u, A, h, ids where present, and
+    gamma, the run's adiabatic index, where the snapshot records it (/HydroScheme)."""
     try:
         with h5py.File(path, "r") as f:
             hd, g = f["Header"].attrs, f["PartType0"]
@@ -99,6 +100,8 @@ def read_snapshot(path):
             for key, name in OPTIONAL.items():
                 if name in g:
                     d[key] = g[name][:]
+            if "HydroScheme" in f and "Adiabatic index" in f["HydroScheme"].attrs:
+                d["gamma"] = float(np.ravel(f["HydroScheme"].attrs["Adiabatic index"])[0])
     except (OSError, KeyError) as e:
         raise ValueError(f"{path}: cannot read snapshot ({e})")
     n = len(d["rho"])
@@ -108,6 +111,11 @@ def read_snapshot(path):
         raise ValueError(f"{path}: no particles")
     d["path"] = path
     return d
+
+
+def snapshot_gamma(snap, gamma=None):
+    """gamma if given, else the snapshot's own adiabatic index, else 5/3 (a snapshot without one)."""
+    return float(gamma) if gamma is not None else snap.get("gamma", 5 / 3)
 
 
 def need(snap, *keys):
@@ -162,7 +170,8 @@ def sod_exact(x, t, x0, gamma):
     return rho, p, u
 
 
-def score_sod(snap, x0=0.5, xmin=0.25, xmax=0.75, gamma=5 / 3):
+def score_sod(snap, x0=0.5, xmin=0.25, xmax=0.75, gamma=None):
+    gamma = snapshot_gamma(snap, gamma)
     x = snap["x"][:, 0]
     sel = (x >= xmin) & (x <= xmax)
     n = int(sel.sum())
@@ -186,7 +195,8 @@ def front_radius(rb, qb, k, q_ambient):
     return float(rb[-1])
 
 
-def score_sedov(snap, E=1.0, P0=1e-6, gamma=5 / 3, bin_width=None):
+def score_sedov(snap, E=1.0, P0=1e-6, gamma=None, bin_width=None):
+    gamma = snapshot_gamma(snap, gamma)
     need_dim(snap, (2, 3), "sedov")
     need(snap, "m", "u")
     t, D = snap["t"], snap["dim"]
@@ -219,7 +229,8 @@ def score_sedov(snap, E=1.0, P0=1e-6, gamma=5 / 3, bin_width=None):
             "E_total": e_tot, "E_ratio": e_tot / e_exp}
 
 
-def score_noh(snap, gamma=5 / 3):
+def score_noh(snap, gamma=None):
+    gamma = snapshot_gamma(snap, gamma)
     need_dim(snap, (2, 3), "noh")
     t, D = snap["t"], snap["dim"]
     L = float(snap["box"][:D].min())
@@ -324,7 +335,8 @@ def by_id(snap, key):
     return snap[key][np.argsort(snap["ids"], kind="stable")]
 
 
-def score_clump(snaps, P0=1.0, gamma=5 / 3):
+def score_clump(snaps, P0=1.0, gamma=None):
+    gamma = snapshot_gamma(snaps[0], gamma)
     snaps = sorted(snaps, key=lambda s: s["t"])
     s0, s1 = snaps[0], snaps[-1]
     for s in (s0, s1):
@@ -381,7 +393,8 @@ def build_parser():
         p[name].add_argument("snapshot", nargs="+", help={"kh": "snapshot files", "clump": (
             "snapshot files: the earliest defines the clump, the latest is scored")}.get(name, "snapshot file"))
         if name not in ("gresho", "kh", "square"):
-            p[name].add_argument("--gamma", type=parse_gamma, default=5 / 3, help="adiabatic index (default 5/3)")
+            p[name].add_argument("--gamma", type=parse_gamma, default=None,
+                                 help="adiabatic index (default: the snapshot's own, /HydroScheme, else 5/3)")
     p["sod"].add_argument("--x0", type=float, default=0.5, help="initial discontinuity (default 0.5)")
     p["sod"].add_argument("--xmin", type=float, default=0.25)
     p["sod"].add_argument("--xmax", type=float, default=0.75)
