@@ -65,7 +65,9 @@ void write_header(hid_t file, const SnapshotHeader& header) {
   write_attribute(loc, "Flag_Entropy_ICs",
                   std::span<const std::uint32_t>(std::array<std::uint32_t, 6>{}));
   write_scalar<std::int32_t>(loc, "NumFilesPerSnapshot", 1);
-  write_attribute(loc, "Code", header.code);
+  // Header/Code names the file's layout, SWIFT's, which is how readers such as yt.load recognise
+  // it (yt's SWIFT frontend tests exactly this); /Code names the program that wrote the file.
+  write_attribute(loc, "Code", std::string("SWIFT"));
   write_attribute(loc, "RunName", run_name(header));
 }
 

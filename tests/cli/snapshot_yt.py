@@ -4,7 +4,8 @@
 usage: snapshot_yt.py SPHTASK_BIN
 
 Runs `sphtask --default-res 8 --steps 3 -o TMP -q -t 2` (the built-in 3D Sod tube), then
-  - tests/python/check_yt.py on the last snapshot (yt's SwiftDataset must read the densities);
+  - tests/python/check_yt.py on the last snapshot (yt.load must open it; densities and pressures
+    as h5py reads them), and on the last snapshots of 1D and 2D tubes (through tools/yt_snapshot.py);
   - with h5py, that the last snapshot has /PartType0/{Coordinates, Velocities, Masses,
     SmoothingLengths, InternalEnergies, ParticleIDs, Densities, Pressures, Entropies}, each with N
     rows, the five "U_M/U_L/U_t/U_I/U_T exponent" attributes (with the right dimensions) and a
@@ -29,6 +30,7 @@ import budget  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CHECK_YT = os.path.join(HERE, "..", "python", "check_yt.py")
+TOOLS = os.path.normpath(os.path.join(HERE, "..", "..", "tools"))
 GAMMA = 5.0 / 3.0
 # (M, L, t, I, T) exponents of each promised dataset.
 DATASETS = {
@@ -136,10 +138,25 @@ def main():
         if leftovers:
             problems.append(f"temporary files left: {leftovers}")
 
-        y = subprocess.run([sys.executable, CHECK_YT, last], capture_output=True, text=True, timeout=budget.seconds(120))
-        print(y.stdout.strip().replace(tmp, "TMP"))
-        if y.returncode != 0 or not y.stdout.startswith("OK"):
-            problems.append(f"check_yt.py exit {y.returncode}: {(y.stdout + y.stderr).strip()[-400:]}")
+        # yt on the 3D tube's last snapshot, and on 1D and 2D tubes (3 steps of tools/scenes/sod_*d.yml).
+        checked = [last]
+        for dim, res in ((1, 20), (2, 8)):
+            ic, run_dir = os.path.join(tmp, f"sod{dim}d.hdf5"), os.path.join(tmp, f"run{dim}d")
+            subprocess.run([sys.executable, os.path.join(TOOLS, "ics", "make_sod.py"), "--dim", str(dim), "--res",
+                            str(res), "-o", ic], check=True, capture_output=True)
+            r = subprocess.run([binary, os.path.join(TOOLS, "scenes", f"sod_{dim}d.yml"), "-P",
+                                f"InitialConditions:file_name={ic}", "--steps", "3", "-o", run_dir, "-q", "-t", "2"],
+                               capture_output=True, text=True, timeout=budget.seconds(60))
+            if r.returncode != 0:
+                problems.append(f"{dim}D Sod run: exit {r.returncode}: {r.stderr.strip()}")
+                continue
+            checked.append(sorted(glob.glob(os.path.join(run_dir, "snapshot_*.hdf5")))[-1])
+        for snap in checked:
+            y = subprocess.run([sys.executable, CHECK_YT, snap], capture_output=True, text=True,
+                               timeout=budget.seconds(120))
+            print(y.stdout.strip().replace(tmp, "TMP"))
+            if y.returncode != 0 or not y.stdout.startswith("OK"):
+                problems.append(f"check_yt.py exit {y.returncode}: {(y.stdout + y.stderr).strip()[-400:]}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

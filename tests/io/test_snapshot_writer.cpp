@@ -147,7 +147,8 @@ TEST_CASE("write_snapshot follows SWIFT's layout") {
   CHECK(attribute(path, "/Header", "NumFilesPerSnapshot") == std::vector<double>{1});
   CHECK(attribute(path, "/Header", "Dimension") == std::vector<double>{3});
   CHECK(attribute(path, "/Header", "Time") == std::vector<double>{0.05});
-  CHECK(text_attribute(path, "/Header", "Code") == "sphtask");
+  CHECK(text_attribute(path, "/Header", "Code") == "SWIFT");  // the layout, for yt.load's detection
+  CHECK(text_attribute(path, "/Code", "Code") == "sphtask");  // the writer
   CHECK(text_attribute(path, "/Header", "RunName") == "round trip");
   CHECK(text_attribute(path, "/Code", "Code Version") == "0.1.0");
   for (const char* group : {"/Units", "/InternalCodeUnits"})

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Check that yt's SWIFT frontend reads a snapshot like h5py does.
+"""Check that yt reads a snapshot like h5py does.
 
-Opens SNAPSHOT with yt.frontends.swift.api.SwiftDataset, reads ("gas", "density") and the
-ParticleIDs, matches them by ID against /PartType0/Densities read with h5py (relative 1e-12),
-and checks ds.domain_right_edge == Header/BoxSize and ds.current_time == Header/Time.
+Opens SNAPSHOT with tools/yt_snapshot.py's load() (yt.load itself in 3D, which must recognise the
+file as SWIFT's), reads ("gas", "density"), ("gas", "pressure") and the ParticleIDs, matches them
+by ID against /PartType0/Densities and Pressures read with h5py (relative 1e-12), and checks
+ds.domain_right_edge == Header/BoxSize and ds.current_time == Header/Time.
 Exit 0 and one "OK" line when all agree; exit 1 with one line naming the problem otherwise
 (exit 2 for a missing or unreadable file).
 
@@ -16,8 +17,8 @@ What yt 4.1.4's SwiftDataset needs (found by removing items one at a time):
   /PartType0 Coordinates, Masses, SmoothingLength (singular), and Density (singular) for
   ("gas", "density"); HDF5 soft links to the plural datasets are enough.
 yt.load() additionally needs Header/Code == "SWIFT" as a fixed-length string. yt 4.1.4 fails
-for Dimension 1 and 2 (its periodicity has only `Dimension` entries); this script pads the
-periodicity to 3 entries for those and says so on stderr.
+for Dimension 1 and 2 (its periodicity has only `Dimension` entries): tools/yt_snapshot.py pads
+it to 3 entries, and adds ("gas", "pressure"), which yt's SPH frontends do not derive.
 
 --selftest writes a minimal snapshot of that kind to a temporary folder and checks it.
 """
@@ -37,7 +38,9 @@ REQUIRED = {
     "Policy": ("cosmological integration",),
     "Parameters": (), "HydroScheme": (), "SubgridScheme": (),
 }
-DATASETS = ("Coordinates", "Masses", "SmoothingLength", "Density", "Densities", "ParticleIDs")
+DATASETS = ("Coordinates", "Masses", "SmoothingLength", "Density", "Densities", "Pressures", "ParticleIDs")
+sys.path.insert(0, os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")))
+import yt_snapshot  # noqa: E402
 
 
 def fail(msg, code=1):
@@ -80,6 +83,7 @@ def write_minimal_snapshot(path, n=300, dim=3, seed=2):
         p["ParticleIDs"] = rng.permutation(np.arange(1, n + 1, dtype=np.uint64))
         p["SmoothingLengths"] = np.full(n, 0.02)
         p["Densities"] = rng.uniform(0.1, 1.0, n)
+        p["Pressures"] = rng.uniform(0.1, 1.0, n)
         p["SmoothingLength"] = h5py.SoftLink("/PartType0/SmoothingLengths")
         p["Density"] = h5py.SoftLink("/PartType0/Densities")
 
@@ -91,6 +95,7 @@ def check(path):
             if missing:
                 fail(f"{path} lacks what yt 4.1.4 needs: {', '.join(missing)}")
             rho_h5 = f["PartType0/Densities"][:]
+            P_h5 = f["PartType0/Pressures"][:]
             ids_h5 = f["PartType0/ParticleIDs"][:].astype(np.int64)
             box = np.broadcast_to(np.asarray(f["Header"].attrs["BoxSize"], float), (3,))
             t = float(np.ravel(f["Header"].attrs["Time"])[0])
@@ -101,20 +106,13 @@ def check(path):
     import yt
     from yt.frontends.swift.api import SwiftDataset
     yt.set_log_level(50)
-
-    class PaddedSwiftDataset(SwiftDataset):
-        """yt 4.1.4 needs 3 periodicity entries even for Dimension 1 or 2."""
-        def _parse_parameter_file(self):
-            super()._parse_parameter_file()
-            p = list(self._periodicity)
-            self._periodicity = tuple(p + p[:1] * (3 - len(p)))
-
-    if dim < 3:
-        print(f"check_yt.py: note: Dimension {dim}: padding yt's periodicity to 3 entries", file=sys.stderr)
     try:
-        ds = (SwiftDataset if dim == 3 else PaddedSwiftDataset)(path)
+        if dim == 3 and not isinstance(yt.load(path), SwiftDataset):
+            fail(f"yt.load({path}) did not open it as a SWIFT snapshot")
+        ds = yt_snapshot.load(path)
         ad = ds.all_data()
         rho_yt = ad[("gas", "density")].to("code_mass/code_length**3").d
+        P_yt = ad[("gas", "pressure")].to("code_mass/(code_length*code_time**2)").d
         ids_yt = ad[("PartType0", "ParticleIDs")].d.astype(np.int64)
         right = ds.domain_right_edge.to("code_length").d
         t_yt = float(ds.current_time.to("code_time").d)
@@ -129,11 +127,14 @@ def check(path):
     rel = np.max(np.abs(rho_yt[a] - rho_h5[b]) / np.maximum(np.abs(rho_h5[b]), 1e-300))
     if rel > 1e-12:
         fail(f"density differs between yt and h5py: max relative difference {rel:.3e}")
+    rel_P = np.max(np.abs(P_yt[a] - P_h5[b]) / np.maximum(np.abs(P_h5[b]), 1e-300))
+    if rel_P > 1e-12:
+        fail(f"pressure differs between yt and h5py: max relative difference {rel_P:.3e}")
     if not np.allclose(right, box, rtol=1e-12, atol=0):
         fail(f"ds.domain_right_edge {list(right)} != BoxSize {list(box)}")
     if not abs(t_yt - t) <= 1e-12 * max(abs(t), 1.0):
         fail(f"ds.current_time {t_yt} != Time {t}")
-    print(f"OK: {path}: {len(rho_h5)} densities equal (max rel diff {rel:.1e}), "
+    print(f"OK: {path}: {dim}D, {len(rho_h5)} densities and pressures equal (max rel diff {max(rel, rel_P):.1e}), "
           f"BoxSize {list(box)}, Time {t}")
 
 
