@@ -8,6 +8,7 @@ add_library(sphtask_engine SHARED
   src/engine.cpp
   src/run.cpp
   src/run_files.cpp
+  src/run_logs.cpp
   src/checkpoint.cpp
   src/output_lock.cpp
   src/thread_check.cpp

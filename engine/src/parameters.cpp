@@ -164,6 +164,7 @@ const std::vector<Param>& table() {
       param("Restarts:delta_time", [](Scene& s) -> auto& { return s.plan.checkpoint_dt; }),
       param("Restarts:delta_hours", [](Scene& s) -> auto& { return s.plan.checkpoint_hours; }),
       param("Restarts:subdir", [](Scene& s) -> auto& { return s.plan.checkpoint_dir; }),
+      param("Statistics:delta_time", [](Scene& s) -> auto& { return s.plan.statistics_dt; }),
       scheme_param(),
       param("SPH:kernel", [](Scene& s) -> auto& { return s.config.sph.kernel; }),
       param("SPH:resolution_eta", [](Scene& s) -> auto& { return s.config.sph.resolution_eta; }),
@@ -289,7 +290,7 @@ std::string to_yaml(const Scene& scene) {
 }
 
 bool may_change_on_restart(std::string_view key) {
-  for (std::string_view prefix : {"Snapshots:", "Restarts:"})
+  for (std::string_view prefix : {"Snapshots:", "Restarts:", "Statistics:"})
     if (key.substr(0, prefix.size()) == prefix) return true;
   return key == "TimeIntegration:time_end" || key == "TimeIntegration:max_steps" || key == "Scheduler:threads";
 }

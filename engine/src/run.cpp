@@ -16,6 +16,7 @@
 #include "io/durable_file.hpp"
 #include "output_lock.hpp"
 #include "run_files.hpp"
+#include "run_logs.hpp"
 
 namespace sphtask {
 
@@ -48,6 +49,9 @@ void check_plan(const RunPlan& plan, double start, std::int64_t particles, const
   if (!(plan.snapshot_dt >= 0))
     throw input_error(fmt::format("run: Snapshots:delta_time = {} must be >= 0 (0: no snapshots in between)",
                                   plan.snapshot_dt));
+  if (!(plan.statistics_dt >= 0))
+    throw input_error(fmt::format("run: Statistics:delta_time = {} must be >= 0 (0: a hundredth of the run)",
+                                  plan.statistics_dt));
   if (!(plan.checkpoint_dt >= 0) || !(plan.checkpoint_hours >= 0))
     throw input_error(fmt::format("run: Restarts:delta_time = {} and Restarts:delta_hours = {} must be >= 0 (0: off)",
                                   plan.checkpoint_dt, plan.checkpoint_hours));
@@ -107,6 +111,10 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
   if (!resume) {
     replaced.set_aside(detail::snapshots_in(plan.output_dir, plan.basename));
     replaced.set_aside(detail::failed_snapshot(plan.output_dir, plan.basename));
+    std::vector<fs::path> logs;
+    for (const char* name : {detail::timesteps_file, detail::statistics_file})
+      if (fs::exists(fs::path(plan.output_dir) / name)) logs.push_back(fs::path(plan.output_dir) / name);
+    replaced.set_aside(logs);
     if (checkpoints && fs::exists(checkpoint_dir)) replaced.set_aside(detail::checkpoint_files(checkpoint_dir));
   }
 
@@ -120,6 +128,19 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
   }
   e.next_checkpoint = next_on_schedule(e.run_start, plan.checkpoint_dt, e.time);
   if (!used_parameters.empty()) io::write_text_file(plan.output_dir + "/used_parameters.yml", used_parameters);
+  detail::RunLogs logs(plan.output_dir, resume);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double statistics_dt = plan.statistics_dt > 0 ? plan.statistics_dt
+                               : std::isfinite(plan.t_end) ? (plan.t_end - start) / 100
+                                                           : 0;
+  double last_statistics = resume ? e.time : -unlimited;  // (continued: the schedule goes on from here)
+  auto statistics = [&](bool synchronised) {
+    logs.statistics(e.steps, e.time, synchronised, totals(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    last_statistics = e.time;
+  };
+  // (without a schedule: every step)
+  auto statistics_due = [&] { return !(statistics_dt > 0) || e.time >= next_on_schedule(start, statistics_dt, last_statistics); };
 
   // Output times strictly inside (start, t_end), explicit or on the schedule start + k dt; the
   // initial and final states are always written.
@@ -150,7 +171,10 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
     if (observer.on_checkpoint) observer.on_checkpoint(result.checkpoint, e.time);
   };
 
-  if (!resume) snapshot();
+  if (!resume) {
+    snapshot();
+    statistics(true);
+  }
   auto last_checkpoint_wall = std::chrono::steady_clock::now();
   auto finished = [&] { return e.time >= plan.t_end || (plan.max_steps >= 0 && e.steps - e.run_first_step >= plan.max_steps); };
   while (!finished()) {
@@ -169,6 +193,8 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
       throw physics_error(fmt::format("{}; the last state is in {}", err.what(), path));
     }
     if (observer.on_step) observer.on_step(info);
+    logs.step(info);
+    if (statistics_due() || finished()) statistics(info.synchronised);
     if (e.time >= output && e.time < plan.t_end) snapshot();
     const bool stop = observer.stop_requested && observer.stop_requested();
     if (finished()) break;  // a stop asked for during the last step: the run ends as planned

@@ -25,6 +25,9 @@ sphtask_cli_test(cli_options options.py)
 sphtask_cli_test(cli_readme_blocks readme_blocks.py)
 # tools/score.py and plot.py read gamma from the snapshot: a gamma 1.4 Sod scores as with --gamma 1.4.
 sphtask_cli_test(cli_score_gamma score_gamma.py)
+# timesteps.txt (every step) and statistics.txt (energy, momentum, mass on a schedule) beside the
+# snapshots: against the summary lines, on schedule, appended identically by a restart; the plot tool.
+sphtask_cli_test(cli_run_logs run_logs.py)
 # The built-in Sod tube's snapshots: SWIFT datasets, units, Description, Time, no *.tmp; yt reads them.
 sphtask_cli_test(cli_snapshot_yt snapshot_yt.py)
 # t = 0 densities, smoothing lengths, pressures, energies vs SWIFT's snapshot of the same IC (1e-4).

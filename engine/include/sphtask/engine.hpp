@@ -194,6 +194,10 @@ struct RunPlan {
   double checkpoint_dt = 0;
   double checkpoint_hours = 0;
   std::string checkpoint_dir;
+  // OUT/statistics.txt (SWIFT's): the conserved totals at the start, at the first step on or after
+  // each statistics_dt of simulated time, and at the end; 0: a hundredth of the run (every step
+  // when the run has no end time). OUT/timesteps.txt has every step.
+  double statistics_dt = 0;
 };
 
 inline constexpr std::int64_t max_snapshots = 100000;  // a plan asking for more is refused
