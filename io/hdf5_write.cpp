@@ -23,11 +23,28 @@ void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t 
   check(H5Awrite(attribute.get(), memory_type, data), fmt::format("attribute \"{}\"", name));
 }
 
+// The dataset creation properties: contiguous (H5P_DEFAULT) without compression, else chunks of
+// up to 2^16 rows through the shuffle and deflate filters (SWIFT's Snapshots:compression).
+h5::PropertyList creation(int rank, const hsize_t* dims, int deflate, const std::string& name) {
+  if (deflate <= 0 || dims[0] == 0) return h5::PropertyList();
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0)
+    throw OutputError(fmt::format("dataset {}: this HDF5 library has no deflate filter for compression", name));
+  h5::PropertyList p(H5Pcreate(H5P_DATASET_CREATE));
+  const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 1 << 16), rank > 1 ? dims[1] : 1};
+  if (!p || H5Pset_chunk(p.get(), rank, chunk) < 0 || H5Pset_shuffle(p.get()) < 0 ||
+      H5Pset_deflate(p.get(), static_cast<unsigned>(deflate)) < 0)
+    throw OutputError(fmt::format("dataset {}: cannot set up compression", name));
+  return p;
+}
+
+hid_t or_default(const h5::PropertyList& p) { return p ? p.get() : H5P_DEFAULT; }
+
 h5::Dataset write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
-                          int rank, const hsize_t* dims, const void* data) {
+                          int rank, const hsize_t* dims, const void* data, int deflate) {
   const h5::Dataspace space(H5Screate_simple(rank, dims, nullptr));
+  const h5::PropertyList dcpl = creation(rank, dims, deflate, name);
   h5::Dataset dataset(
-      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, or_default(dcpl), H5P_DEFAULT));
   if (!dataset) throw OutputError(fmt::format("cannot create dataset {}", name));
   if (dims[0] > 0)
     check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
@@ -70,18 +87,19 @@ void write_attribute(hid_t loc, const std::string& name, const std::string& text
 }
 
 h5::Dataset write_dataset(hid_t loc, const std::string& name, const double* data, hsize_t n,
-                          hsize_t ncomp) {
+                          hsize_t ncomp, int deflate) {
   const hsize_t dims[2] = {n, ncomp};
   return write_dataset(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, ncomp == 1 ? 1 : 2, dims,
-                       data);
+                       data, deflate);
 }
 
 h5::Dataset write_dataset_chunked(hid_t loc, const std::string& name, hsize_t n, hsize_t ncomp,
-                                  const std::function<void(std::size_t, std::size_t, double*)>& fill) {
+                                  const std::function<void(std::size_t, std::size_t, double*)>& fill, int deflate) {
   const int rank = ncomp == 1 ? 1 : 2;
   const hsize_t dims[2] = {n, ncomp};
   const h5::Dataspace file_space(H5Screate_simple(rank, dims, nullptr));
-  h5::Dataset dataset(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, file_space.get(), H5P_DEFAULT, H5P_DEFAULT,
+  const h5::PropertyList dcpl = creation(rank, dims, deflate, name);
+  h5::Dataset dataset(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, file_space.get(), H5P_DEFAULT, or_default(dcpl),
                                  H5P_DEFAULT));
   if (!dataset) throw OutputError(fmt::format("cannot create dataset {}", name));
   constexpr hsize_t chunk = 1 << 16;  // rows per write: 1.5 MB for 3-vectors
@@ -100,8 +118,8 @@ h5::Dataset write_dataset_chunked(hid_t loc, const std::string& name, hsize_t n,
   return dataset;
 }
 
-h5::Dataset write_dataset(hid_t loc, const std::string& name, const std::int64_t* ids, hsize_t n) {
-  return write_dataset(loc, name, H5T_STD_U64LE, H5T_NATIVE_INT64, 1, &n, ids);
+h5::Dataset write_dataset(hid_t loc, const std::string& name, const std::int64_t* ids, hsize_t n, int deflate) {
+  return write_dataset(loc, name, H5T_STD_U64LE, H5T_NATIVE_INT64, 1, &n, ids, deflate);
 }
 
 void create_soft_link(hid_t loc, const std::string& target, const std::string& name) {

@@ -106,20 +106,20 @@ void write_run_groups(hid_t file, const SnapshotHeader& header) {
   write_attribute(g.get(), "Code Version", header.code_version);
 }
 
-void write_field(hid_t group, const FieldView& f) {
+void write_field(hid_t group, const FieldView& f, int deflate) {
   h5::Dataset d;
   if (f.ids != nullptr) {
-    d = detail::write_dataset(group, f.name, f.ids, f.n);
+    d = detail::write_dataset(group, f.name, f.ids, f.n, deflate);
   } else if (f.compute) {
-    d = detail::write_dataset_chunked(group, f.name, f.n, f.ncomp, f.compute);
+    d = detail::write_dataset_chunked(group, f.name, f.n, f.ncomp, f.compute, deflate);
   } else if (f.ncomp == 1) {
-    d = detail::write_dataset(group, f.name, f.comp[0], f.n, 1);
+    d = detail::write_dataset(group, f.name, f.comp[0], f.n, 1, deflate);
   } else {
     // HDF5 wants n x 3 row-major; we hold components: interleave a chunk at a time.
     d = detail::write_dataset_chunked(group, f.name, f.n, 3, [&](std::size_t first, std::size_t count, double* out) {
       for (std::size_t i = 0; i < count; ++i)
         for (int k = 0; k < 3; ++k) out[3 * i + k] = f.comp[k][first + i];
-    });
+    }, deflate);
   }
   const hid_t loc = d.get();
   write_scalar(loc, "U_M exponent", f.units.mass);
@@ -132,14 +132,14 @@ void write_field(hid_t group, const FieldView& f) {
   write_attribute(loc, "Description", f.description);
 }
 
-void write_particles(hid_t file, const std::vector<FieldView>& fields) {
+void write_particles(hid_t file, const std::vector<FieldView>& fields, int deflate) {
   const h5::Group g = create_group(file, "PartType0");
   auto has = [&](const char* name) {
     for (const FieldView& f : fields)
       if (f.name == name) return true;
     return false;
   };
-  for (const FieldView& f : fields) write_field(g.get(), f);
+  for (const FieldView& f : fields) write_field(g.get(), f, deflate);
   for (const auto& [singular, plural] : kSingularLinks)
     if (has(plural) && !has(singular))
       detail::create_soft_link(g.get(), fmt::format("/PartType0/{}", plural), singular);
@@ -160,7 +160,7 @@ void write_file(const std::string& name, const SnapshotHeader& header,
   write_attributes(f, "HydroScheme", header.hydro_scheme);
   write_attributes(f, "Parameters", header.parameters);
   write_run_groups(f, header);
-  write_particles(f, fields);
+  write_particles(f, fields, header.compression);
   // Closing flushes the metadata: a full disk may only show here.
   if (file.close() < 0) throw OutputError(fmt::format("cannot close {} (disk full?)", name));
 }

@@ -16,6 +16,7 @@ struct SnapshotHeader {
   std::size_t n = 0;
   std::string code = "sphtask";
   std::string code_version;
+  int compression = 0;                  // deflate level of the datasets (with shuffle); 0: none
   std::vector<Attribute> hydro_scheme;  // /HydroScheme attributes
   std::vector<Attribute> parameters;    // /Parameters attributes ("Section:key")
 };

@@ -161,6 +161,7 @@ const std::vector<Param>& table() {
       param("Snapshots:output_dir", [](Scene& s) -> auto& { return s.plan.output_dir; }),
       param("Snapshots:delta_time", [](Scene& s) -> auto& { return s.plan.snapshot_dt; }),
       param("Snapshots:output_times", [](Scene& s) -> auto& { return s.plan.snapshot_times; }),
+      param("Snapshots:compression", [](Scene& s) -> auto& { return s.plan.compression; }),
       param("Restarts:delta_time", [](Scene& s) -> auto& { return s.plan.checkpoint_dt; }),
       param("Restarts:delta_hours", [](Scene& s) -> auto& { return s.plan.checkpoint_hours; }),
       param("Restarts:subdir", [](Scene& s) -> auto& { return s.plan.checkpoint_dir; }),

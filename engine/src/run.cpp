@@ -49,6 +49,9 @@ void check_plan(const RunPlan& plan, double start, std::int64_t particles, const
   if (!(plan.snapshot_dt >= 0))
     throw input_error(fmt::format("run: Snapshots:delta_time = {} must be >= 0 (0: no snapshots in between)",
                                   plan.snapshot_dt));
+  if (plan.compression < 0 || plan.compression > 9)
+    throw input_error(fmt::format("run: Snapshots:compression = {} must be a deflate level 0-9 (0: none)",
+                                  plan.compression));
   if (!(plan.statistics_dt >= 0))
     throw input_error(fmt::format("run: Statistics:delta_time = {} must be >= 0 (0: a hundredth of the run)",
                                   plan.statistics_dt));

@@ -21,6 +21,7 @@ void write_snapshot(const std::string& path, const SnapshotState& s) {
   h.periodic = s.scene.config.initial_conditions.periodic;
   h.n = n;
   h.code_version = std::string(version());
+  h.compression = s.scene.plan.compression;
   for (tasks::SchemeAttribute& a : s.solver.describe()) h.hydro_scheme.push_back({std::move(a.name), a.number, std::move(a.text)});
   for (auto& [key, value] : parameter_values(s.scene)) h.parameters.push_back({key, 0, value});
   try {

@@ -6,6 +6,8 @@ usage: options.py SPHTASK_BIN
   - `--snapshot-times a,b` (one argument, comma separated) writes snapshots at exactly t = 0, a, b
     and the final time, and so does the same list given as `-P Snapshots:output_times=[a,b]`;
   - `--snapshot-times a` followed by a positional parameter file takes one time, not the file;
+  - -P Snapshots:compression=4 stores every dataset shuffled and deflated at level 4; level 10 is
+    refused with exit code 2;
   - a malformed list (`--snapshot-times 0.002,x`) is refused with exit code 2 and one error line.
 """
 import os
@@ -73,6 +75,21 @@ def main():
         if res.returncode != 0:
             sys.exit(f"options.py: --snapshot-times 0.004 FILE failed ({res.returncode}): {res.stderr.strip()}")
         expect_times("--snapshot-times 0.004 FILE", snapshot_times(out), [0.0, 0.004, T_END])
+
+        # Snapshots:compression: every dataset through shuffle and deflate at that level.
+        out = os.path.join(tmp, "compressed")
+        res = run(binary, out, ["-P", "Snapshots:compression=4"])
+        if res.returncode != 0:
+            sys.exit(f"options.py: Snapshots:compression=4 failed ({res.returncode}): {res.stderr.strip()}")
+        with h5py.File(os.path.join(out, "snapshot_0001.hdf5"), "r") as f:
+            filters = {name: (d.compression, d.compression_opts, d.shuffle) for name, d in f["PartType0"].items()
+                       if isinstance(d, h5py.Dataset)}
+        if not filters or any(v != ("gzip", 4, True) for v in filters.values()):
+            sys.exit(f"options.py: Snapshots:compression=4: datasets stored as {filters}")
+        print(f"Snapshots:compression=4: {len(filters)} datasets shuffled and deflated at level 4")
+        res = run(binary, os.path.join(tmp, "bad_level"), ["-P", "Snapshots:compression=10"])
+        if res.returncode != 2 or "Snapshots:compression" not in res.stderr:
+            sys.exit(f"options.py: Snapshots:compression=10: exit {res.returncode}, {res.stderr.strip()}")
 
         res = run(binary, os.path.join(tmp, "bad"), ["--snapshot-times", "0.002,x"])
         lines = [l for l in res.stderr.strip().splitlines() if l]

@@ -132,6 +132,45 @@ TEST_CASE("write_snapshot then read_ic gives the same arrays, bit for bit") {
   CHECK(read_dataset(path, "/PartType0/Densities") == p.rho);
 }
 
+// The filters on dataset `object` (H5Z_FILTER_* ids, in order) and whether it is chunked.
+std::pair<std::vector<int>, bool> storage(const std::string& path, const std::string& object) {
+  const h5::File file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  const h5::Dataset d(H5Dopen2(file.get(), object.c_str(), H5P_DEFAULT));
+  REQUIRE_MESSAGE(d, object);
+  const h5::PropertyList dcpl(H5Dget_create_plist(d.get()));
+  std::vector<int> filters;
+  for (int k = 0; k < H5Pget_nfilters(dcpl.get()); ++k) {
+    unsigned flags = 0;
+    std::size_t nvalues = 0;
+    filters.push_back(H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &nvalues, nullptr, 0, nullptr,
+                                     nullptr));
+  }
+  return {filters, H5Pget_layout(dcpl.get()) == H5D_CHUNKED};
+}
+
+TEST_CASE("write_snapshot with compression: shuffle and deflate, the same values, a smaller file") {
+  const TempDir dir;
+  const Particles p(20000);
+  SnapshotHeader plain = p.header(), packed = p.header();
+  packed.compression = 4;
+  write_snapshot(dir.file("plain.hdf5"), plain, p.fields());
+  write_snapshot(dir.file("packed.hdf5"), packed, p.fields());
+  const InitialConditions a = read_ic(dir.file("plain.hdf5")), b = read_ic(dir.file("packed.hdf5"));
+  CHECK(b.x == a.x);
+  CHECK(b.v == a.v);
+  CHECK(b.m == a.m);
+  CHECK(b.h == a.h);
+  CHECK(b.u == a.u);
+  CHECK(b.id == a.id);
+  for (const char* object : {"/PartType0/Coordinates", "/PartType0/Masses", "/PartType0/ParticleIDs"}) {
+    CHECK(storage(dir.file("plain.hdf5"), object) == std::pair<std::vector<int>, bool>{{}, false});
+    CHECK(storage(dir.file("packed.hdf5"), object) ==
+          std::pair<std::vector<int>, bool>{{H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE}, true});
+  }
+  // The masses take three values and the IDs are consecutive: deflate must find that.
+  CHECK(fs::file_size(dir.file("packed.hdf5")) < fs::file_size(dir.file("plain.hdf5")));
+}
+
 TEST_CASE("write_snapshot follows SWIFT's layout") {
   const TempDir dir;
   const std::string path = dir.file("snap.hdf5");

@@ -184,6 +184,7 @@ struct RunPlan {
                                         // max_snapshots between them
   std::vector<double> snapshot_times;   // explicit output times (with or instead of snapshot_dt)
   std::string output_dir = "output";
+  int compression = 0;                  // snapshots' deflate level 1-9 (with the shuffle filter), 0: none
   std::string basename = "snapshot";    // snapshot_0000.hdf5, ...; a new run replaces the files of
                                         // that pattern (and BASENAME_failed.hdf5) an earlier run left,
                                         // once its own first snapshot is written
