@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <utility>
@@ -71,13 +72,18 @@ void write_header(hid_t file, const SnapshotHeader& header) {
   write_attribute(loc, "RunName", run_name(header));
 }
 
-// Snapshot values are in code units and the code units are cgs.
-void write_units(hid_t file, const char* name) {
+// Snapshot values are in code units; these say what one code unit is in cgs.
+void write_units(hid_t file, const char* name, const std::array<double, 5>& units) {
   const h5::Group g = create_group(file, name);
-  for (const char* unit :
-       {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",
-        "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"})
-    write_scalar(g.get(), unit, 1.0);
+  const char* names[5] = {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",
+                          "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"};
+  for (int k = 0; k < 5; ++k) write_scalar(g.get(), names[k], units[k]);
+}
+
+// A dataset's value times this is in cgs: U_M^a U_L^b U_t^c U_I^d U_T^e for its exponents.
+double cgs_factor(const UnitExponents& e, const std::array<double, 5>& u) {
+  return std::pow(u[0], e.mass) * std::pow(u[1], e.length) * std::pow(u[2], e.time) * std::pow(u[3], e.current) *
+         std::pow(u[4], e.temperature);
 }
 
 void write_attributes(hid_t file, const char* name, const std::vector<Attribute>& attributes) {
@@ -106,7 +112,7 @@ void write_run_groups(hid_t file, const SnapshotHeader& header) {
   write_attribute(g.get(), "Code Version", header.code_version);
 }
 
-void write_field(hid_t group, const FieldView& f, int deflate) {
+void write_field(hid_t group, const FieldView& f, int deflate, const std::array<double, 5>& units) {
   h5::Dataset d;
   if (f.ids != nullptr) {
     d = detail::write_dataset(group, f.name, f.ids, f.n, deflate);
@@ -129,17 +135,22 @@ void write_field(hid_t group, const FieldView& f, int deflate) {
   write_scalar(loc, "U_T exponent", f.units.temperature);
   write_scalar(loc, "h-scale exponent", 0.0f);  // no cosmology: no h or a factors
   write_scalar(loc, "a-scale exponent", 0.0f);
+  // SWIFT's names; without cosmology the two factors are the same.
+  const double factor = cgs_factor(f.units, units);
+  write_scalar(loc, "Conversion factor to CGS (not including cosmological corrections)", factor);
+  write_scalar(loc, "Conversion factor to physical CGS (including cosmological corrections)", factor);
   write_attribute(loc, "Description", f.description);
 }
 
-void write_particles(hid_t file, const std::vector<FieldView>& fields, int deflate) {
+void write_particles(hid_t file, const std::vector<FieldView>& fields, int deflate,
+                     const std::array<double, 5>& units) {
   const h5::Group g = create_group(file, "PartType0");
   auto has = [&](const char* name) {
     for (const FieldView& f : fields)
       if (f.name == name) return true;
     return false;
   };
-  for (const FieldView& f : fields) write_field(g.get(), f, deflate);
+  for (const FieldView& f : fields) write_field(g.get(), f, deflate, units);
   for (const auto& [singular, plural] : kSingularLinks)
     if (has(plural) && !has(singular))
       detail::create_soft_link(g.get(), fmt::format("/PartType0/{}", plural), singular);
@@ -155,12 +166,12 @@ void write_file(const std::string& name, const SnapshotHeader& header,
         fmt::format("cannot create {} ({})", name, errno ? std::strerror(errno) : "HDF5 error"));
   const hid_t f = file.get();
   write_header(f, header);
-  write_units(f, "Units");
-  write_units(f, "InternalCodeUnits");
+  write_units(f, "Units", header.units);
+  write_units(f, "InternalCodeUnits", header.units);
   write_attributes(f, "HydroScheme", header.hydro_scheme);
   write_attributes(f, "Parameters", header.parameters);
   write_run_groups(f, header);
-  write_particles(f, fields, header.compression);
+  write_particles(f, fields, header.compression, header.units);
   // Closing flushes the metadata: a full disk may only show here.
   if (file.close() < 0) throw OutputError(fmt::format("cannot close {} (disk full?)", name));
 }

@@ -17,6 +17,8 @@ struct SnapshotHeader {
   std::string code = "sphtask";
   std::string code_version;
   int compression = 0;                  // deflate level of the datasets (with shuffle); 0: none
+  // One code unit of mass, length, time, current and temperature in cgs (/Units).
+  std::array<double, 5> units{1, 1, 1, 1, 1};
   std::vector<Attribute> hydro_scheme;  // /HydroScheme attributes
   std::vector<Attribute> parameters;    // /Parameters attributes ("Section:key")
 };

@@ -24,20 +24,35 @@ def _dimension(path):
         return int(np.ravel(f["Header"].attrs["Dimension"])[0])
 
 
+_PADDED = None
+
+
+def _padded_dataset_class():
+    """yt 4.1's SWIFT frontend with three periodicity entries in 1D and 2D (made once: yt registers
+    every dataset class it sees, and never picks this one by itself)."""
+    global _PADDED
+    if _PADDED is None:
+        from yt.frontends.swift.api import SwiftDataset
+
+        class PaddedSwiftDataset(SwiftDataset):
+            @classmethod
+            def _is_valid(cls, filename, *args, **kwargs):
+                return False
+
+            def _parse_parameter_file(self):
+                super()._parse_parameter_file()
+                p = list(self._periodicity)
+                self._periodicity = tuple(p + p[:1] * (3 - len(p)))
+
+        _PADDED = PaddedSwiftDataset
+    return _PADDED
+
+
 def load(path):
     """The yt dataset of snapshot `path` (any dimension), with ("gas", "pressure")."""
     import yt
-    from yt.frontends.swift.api import SwiftDataset
 
-    class PaddedSwiftDataset(SwiftDataset):
-        """yt 4.1's SWIFT frontend with three periodicity entries in 1D and 2D."""
-
-        def _parse_parameter_file(self):
-            super()._parse_parameter_file()
-            p = list(self._periodicity)
-            self._periodicity = tuple(p + p[:1] * (3 - len(p)))
-
-    ds = yt.load(path) if _dimension(path) == 3 else PaddedSwiftDataset(path)
+    ds = yt.load(path) if _dimension(path) == 3 else _padded_dataset_class()(path)
 
     units = "code_mass / (code_length * code_time**2)"  # the dataset's U_M U_L^-1 U_t^-2
 

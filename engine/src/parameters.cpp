@@ -191,6 +191,12 @@ const std::vector<Param>& table() {
       param("ExternalPotential:timestep_mult", [](Scene& s) -> auto& { return s.config.external_potential.timestep_mult; }),
       param("Scheduler:threads", [](Scene& s) -> auto& { return s.config.scheduler.threads; }),
       param("Scheduler:block_particles", [](Scene& s) -> auto& { return s.config.scheduler.block_particles; }),
+      param("InternalUnitSystem:UnitMass_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitMass_in_cgs; }),
+      param("InternalUnitSystem:UnitLength_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitLength_in_cgs; }),
+      param("InternalUnitSystem:UnitVelocity_in_cgs",
+            [](Scene& s) -> auto& { return s.config.units.UnitVelocity_in_cgs; }),
+      param("InternalUnitSystem:UnitCurrent_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitCurrent_in_cgs; }),
+      param("InternalUnitSystem:UnitTemp_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitTemp_in_cgs; }),
   };
   return t;
 }

@@ -97,6 +97,13 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   check(ti.dt_min >= 0, "TimeIntegration:dt_min", ti.dt_min, ">= 0");
   check(ti.dt_max > 0 && ti.dt_max >= ti.dt_min, "TimeIntegration:dt_max", ti.dt_max, "> 0 and >= dt_min");
   check(c.scheduler.threads >= 0, "Scheduler:threads", c.scheduler.threads, ">= 0 (0: all cores)");
+  const Config::InternalUnitSystem& u = c.units;
+  for (const auto& [key, value] : {std::pair{"InternalUnitSystem:UnitMass_in_cgs", u.UnitMass_in_cgs},
+                                   std::pair{"InternalUnitSystem:UnitLength_in_cgs", u.UnitLength_in_cgs},
+                                   std::pair{"InternalUnitSystem:UnitVelocity_in_cgs", u.UnitVelocity_in_cgs},
+                                   std::pair{"InternalUnitSystem:UnitCurrent_in_cgs", u.UnitCurrent_in_cgs},
+                                   std::pair{"InternalUnitSystem:UnitTemp_in_cgs", u.UnitTemp_in_cgs}})
+    check(value > 0 && std::isfinite(value), key, value, "a positive finite number");
   check(c.scheduler.block_particles >= 1, "Scheduler:block_particles", c.scheduler.block_particles, ">= 1");
 
   tasks::HydroParams p;

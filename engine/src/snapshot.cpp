@@ -22,6 +22,9 @@ void write_snapshot(const std::string& path, const SnapshotState& s) {
   h.n = n;
   h.code_version = std::string(version());
   h.compression = s.scene.plan.compression;
+  const Config::InternalUnitSystem& u = s.scene.config.units;
+  h.units = {u.UnitMass_in_cgs, u.UnitLength_in_cgs, u.UnitLength_in_cgs / u.UnitVelocity_in_cgs, u.UnitCurrent_in_cgs,
+             u.UnitTemp_in_cgs};
   for (tasks::SchemeAttribute& a : s.solver.describe()) h.hydro_scheme.push_back({std::move(a.name), a.number, std::move(a.text)});
   for (auto& [key, value] : parameter_values(s.scene)) h.parameters.push_back({key, 0, value});
   try {

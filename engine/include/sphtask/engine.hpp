@@ -97,6 +97,13 @@ struct Config {
     int threads = 0;                         // 0: as many as the machine has
     int block_particles = 256;               // particles per task block
   } scheduler;
+  // What one code unit is in cgs (SWIFT's InternalUnitSystem). The engine computes in code units
+  // throughout; these only label the outputs (/Units, each dataset's conversion factor), so that
+  // readers such as yt show kpc, Msun or km/s. The time unit is length / velocity.
+  struct InternalUnitSystem {
+    double UnitMass_in_cgs = 1, UnitLength_in_cgs = 1, UnitVelocity_in_cgs = 1;
+    double UnitCurrent_in_cgs = 1, UnitTemp_in_cgs = 1;
+  } units;
 };
 
 // Particles given as plain arrays (3-vectors interleaved: x0 y0 z0 x1 ...; unused components of
