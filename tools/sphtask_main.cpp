@@ -119,12 +119,23 @@ void add_options(CLI::App& app, Options& o) {
   app.set_version_flag("--version", std::string(sphtask::version()));
 }
 
+// "1 h 02 min", "3 min 05 s", "12 s": a wall-clock estimate, to the precision it has.
+std::string duration_text(double seconds) {
+  const auto s = static_cast<long long>(std::llround(std::max(seconds, 0.0)));
+  if (s >= 3600) return fmt::format("{} h {:02d} min", s / 3600, static_cast<int>(s % 3600 / 60));
+  if (s >= 60) return fmt::format("{} min {:02d} s", s / 60, static_cast<int>(s % 60));
+  return fmt::format("{} s", s);
+}
+
 class Progress {
  public:
-  explicit Progress(bool quiet) : quiet_(quiet) {}
+  // The run goes from t0 to t_end (or max_steps steps, if that comes first; -1: no limit).
+  Progress(bool quiet, double t0, double t_end, std::int64_t max_steps)
+      : quiet_(quiet), t0_(t0), t_end_(t_end), max_steps_(max_steps) {}
 
   void step(const sphtask::StepInfo& s) {
     step_seconds_ += s.wall_seconds;
+    last_time_ = s.time;
     updates_ += s.updates;
     h_recomputed_ += s.h_recomputed;
     h_extrapolated_ += s.h_extrapolated;
@@ -137,10 +148,21 @@ class Progress {
     // Every step at first, then about once a second.
     if (quiet_ || (steps_ > 10 && now - last_ < std::chrono::seconds(1))) return;
     last_ = now;
-    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  bins {:2d}-{:2d}  updated {:9d}  wall {:8.2f} ms  {:.3e} updates/s{}\n",
+    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  bins {:2d}-{:2d}  updated {:9d}  wall {:8.2f} ms  {:.3e} updates/s{}{}\n",
                s.step, s.time, s.dt, s.min_bin, s.max_bin, s.updates, 1e3 * s.wall_seconds,
-               static_cast<double>(s.updates) / s.wall_seconds, s.rebuilt ? "  (re-sorted)" : "");
+               static_cast<double>(s.updates) / s.wall_seconds, s.rebuilt ? "  (re-sorted)" : "", eta(now));
     std::fflush(stdout);
+  }
+
+  // "  41.2% done, ~1 min 05 s left": the fraction of the simulated time (or of the steps, if the
+  // step limit comes first) and the wall time left at the rate so far.
+  std::string eta(std::chrono::steady_clock::time_point now) const {
+    double done = std::isfinite(t_end_) && t_end_ > t0_ ? (last_time_ - t0_) / (t_end_ - t0_) : 0;
+    if (max_steps_ > 0) done = std::max(done, static_cast<double>(steps_) / static_cast<double>(max_steps_));
+    done = std::min(done, 1.0);
+    if (!(done > 0)) return "";
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    return fmt::format("  {:.1f}% done, ~{} left", 100 * done, duration_text(elapsed * (1 - done) / done));
   }
 
   void summary(const sphtask::Engine& e, const sphtask::Totals& start, int threads, double total_seconds) const {
@@ -171,6 +193,10 @@ class Progress {
 
  private:
   bool quiet_;
+  double t0_, t_end_;
+  std::int64_t max_steps_;
+  double last_time_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::int64_t steps_ = 0;
   std::uint64_t updates_ = 0;
   std::uint64_t h_recomputed_ = 0;
@@ -221,7 +247,7 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
   if (timeline && timeline->wants(1)) engine.record_timeline(true);
 
-  Progress progress(o.quiet);
+  Progress progress(o.quiet, engine.time(), scene.plan.t_end, scene.plan.max_steps);
   const sphtask::Totals start = engine.totals();
   sphtask::RunObserver observer;
   observer.on_step = [&](const sphtask::StepInfo& s) {

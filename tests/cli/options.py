@@ -6,11 +6,14 @@ usage: options.py SPHTASK_BIN
   - `--snapshot-times a,b` (one argument, comma separated) writes snapshots at exactly t = 0, a, b
     and the final time, and so does the same list given as `-P Snapshots:output_times=[a,b]`;
   - `--snapshot-times a` followed by a positional parameter file takes one time, not the file;
+  - each progress line ends with the fraction done (of the simulated time, or of --steps) and an
+    estimate of the wall time left;
   - -P Snapshots:compression=4 stores every dataset shuffled and deflated at level 4; level 10 is
     refused with exit code 2;
   - a malformed list (`--snapshot-times 0.002,x`) is refused with exit code 2 and one error line.
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -75,6 +78,18 @@ def main():
         if res.returncode != 0:
             sys.exit(f"options.py: --snapshot-times 0.004 FILE failed ({res.returncode}): {res.stderr.strip()}")
         expect_times("--snapshot-times 0.004 FILE", snapshot_times(out), [0.0, 0.004, T_END])
+
+        # The progress lines end with the fraction done and the wall time left: the simulated
+        # time's fraction (printed to 0.1%), or the steps' when --steps comes first.
+        res = run(binary, os.path.join(tmp, "progress"), [])
+        lines = re.findall(r"^step\s+\d+\s+t (\S+) .*  (\d+\.\d)% done, ~(.+) left$", res.stdout, re.M)
+        if res.returncode != 0 or not lines or any(abs(float(p) - 100 * float(t) / T_END) > 0.051 for t, p, _ in lines):
+            sys.exit(f"options.py: progress lines without the right '% done': {res.stdout[:400]}")
+        res = run(binary, os.path.join(tmp, "progress_steps"), ["--steps", "4"])
+        done = re.findall(r"  (\d+\.\d)% done", res.stdout)
+        if done != ["25.0", "50.0", "75.0", "100.0"]:
+            sys.exit(f"options.py: --steps 4: progress {done}, wanted 25, 50, 75, 100%")
+        print(f"progress: {len(lines)} lines with the simulated time's fraction; --steps 4: {done}")
 
         # Snapshots:compression: every dataset through shuffle and deflate at that level.
         out = os.path.join(tmp, "compressed")
