@@ -67,13 +67,20 @@ Scheduler:
 TEST_CASE("the used-parameters file reads back to the same scene") {
   Scene s;
   apply_overrides(s, {"SPH:kernel=quintic_spline", "TimeIntegration:time_end=2", "Snapshots:output_dir=out dir's",
-                      "Snapshots:output_times=[0.5, 1.5]", "TimeIntegration:dt_max=inf"});
+                      "Snapshots:output_times=[0.5, 1.5]", "TimeIntegration:dt_max=inf", "Snapshots:compression=4",
+                      "Statistics:delta_time=0.25", "InternalUnitSystem:UnitLength_in_cgs=3.08567758e21",
+                      "InitialConditions:file_name='it''s: #1.hdf5'"});
   const std::string yaml = to_yaml(s);
   const Scene back = load_scene(write_file("used.yml", yaml));
   CHECK(to_yaml(back) == yaml);
   CHECK(back.plan.output_dir == "out dir's");
   CHECK(back.plan.snapshot_times == std::vector<double>{0.5, 1.5});
   CHECK(back.config.time_integration.dt_max == unlimited);
+  CHECK(back.plan.compression == 4);
+  CHECK(back.plan.statistics_dt == 0.25);
+  CHECK(back.config.units.UnitLength_in_cgs == 3.08567758e21);
+  CHECK(back.ic_file == "it's: #1.hdf5");
+  CHECK(changed_parameters(s, back).empty());
   CHECK(parameter_names().size() > 30);
 }
 
