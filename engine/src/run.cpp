@@ -112,13 +112,17 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
   // written its first snapshot (and put back if it fails before).
   detail::ReplacedFiles replaced;
   if (!resume) {
-    replaced.set_aside(detail::snapshots_in(plan.output_dir, plan.basename));
-    replaced.set_aside(detail::failed_snapshot(plan.output_dir, plan.basename));
-    std::vector<fs::path> logs;
+    const std::vector<fs::path> snapshots = detail::snapshots_in(plan.output_dir, plan.basename);
+    std::vector<fs::path> others = detail::failed_snapshot(plan.output_dir, plan.basename);
     for (const char* name : {detail::timesteps_file, detail::statistics_file})
-      if (fs::exists(fs::path(plan.output_dir) / name)) logs.push_back(fs::path(plan.output_dir) / name);
-    replaced.set_aside(logs);
-    if (checkpoints && fs::exists(checkpoint_dir)) replaced.set_aside(detail::checkpoint_files(checkpoint_dir));
+      if (fs::exists(fs::path(plan.output_dir) / name)) others.push_back(fs::path(plan.output_dir) / name);
+    const std::vector<fs::path> old_checkpoints =
+        checkpoints && fs::exists(checkpoint_dir) ? detail::checkpoint_files(checkpoint_dir) : std::vector<fs::path>{};
+    if (observer.on_notice && !(snapshots.empty() && others.empty() && old_checkpoints.empty()))
+      observer.on_notice(detail::replacing_notice(plan.output_dir, snapshots, others, old_checkpoints));
+    replaced.set_aside(snapshots);
+    replaced.set_aside(others);
+    replaced.set_aside(old_checkpoints);
   }
 
   e.resumed = false;

@@ -57,6 +57,23 @@ std::vector<fs::path> checkpoint_files(const std::string& dir) {
   return found;
 }
 
+std::string replacing_notice(const std::string& dir, const std::vector<fs::path>& snapshots,
+                             const std::vector<fs::path>& others, const std::vector<fs::path>& checkpoints) {
+  std::vector<std::string> parts;
+  auto range = [](const std::vector<fs::path>& files, const char* what) {
+    if (files.size() == 1) return fmt::format("1 {} ({})", what, files[0].filename().string());
+    return fmt::format("{} {}s ({} .. {})", files.size(), what, files.front().filename().string(),
+                       files.back().filename().string());
+  };
+  if (!snapshots.empty()) parts.push_back(range(snapshots, "snapshot"));
+  for (const fs::path& f : others) parts.push_back(f.filename().string());
+  if (!checkpoints.empty()) parts.push_back(range(checkpoints, "checkpoint"));
+  std::string list;
+  for (std::size_t k = 0; k < parts.size(); ++k) list += (k ? ", " : "") + parts[k];
+  return fmt::format("{}: this run replaces an earlier run's {} (removed once this run's first snapshot is written)",
+                     dir, list);
+}
+
 void keep_newest_checkpoints(const std::string& dir, std::size_t keep) {
   const std::vector<fs::path> found = checkpoint_files(dir);
   std::error_code ec;

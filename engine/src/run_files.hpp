@@ -17,6 +17,12 @@ std::vector<std::filesystem::path> snapshots_in(const std::string& dir, const st
 std::vector<std::filesystem::path> failed_snapshot(const std::string& dir, const std::string& basename);
 std::vector<std::filesystem::path> checkpoint_files(const std::string& dir);
 
+// "DIR: this run replaces an earlier run's 3 snapshots (snapshot_0000.hdf5 .. snapshot_0002.hdf5),
+// timesteps.txt, ...": what a new run will remove, said before it does.
+std::string replacing_notice(const std::string& dir, const std::vector<std::filesystem::path>& snapshots,
+                             const std::vector<std::filesystem::path>& others,
+                             const std::vector<std::filesystem::path>& checkpoints);
+
 // Keeps the `keep` newest checkpoints of dir.
 void keep_newest_checkpoints(const std::string& dir, std::size_t keep);
 

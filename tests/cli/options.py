@@ -8,6 +8,7 @@ usage: options.py SPHTASK_BIN
   - `--snapshot-times a` followed by a positional parameter file takes one time, not the file;
   - each progress line ends with the fraction done (of the simulated time, or of --steps) and an
     estimate of the wall time left;
+  - a second run into the same folder warns that it replaces the first run's snapshots and logs;
   - -P Snapshots:compression=4 stores every dataset shuffled and deflated at level 4; level 10 is
     refused with exit code 2;
   - a malformed list (`--snapshot-times 0.002,x`) is refused with exit code 2 and one error line.
@@ -90,6 +91,14 @@ def main():
         if done != ["25.0", "50.0", "75.0", "100.0"]:
             sys.exit(f"options.py: --steps 4: progress {done}, wanted 25, 50, 75, 100%")
         print(f"progress: {len(lines)} lines with the simulated time's fraction; --steps 4: {done}")
+
+        # A new run into a folder with an earlier run's outputs says what it replaces.
+        res = run(binary, os.path.join(tmp, "progress"), ["-q"])
+        if res.returncode != 0 or not re.search(r"this run replaces an earlier run's \d+ snapshots "
+                                                r"\(snapshot_0000.hdf5 \.\. snapshot_\d{4}.hdf5\), timesteps.txt, "
+                                                r"statistics.txt", res.stderr):
+            sys.exit(f"options.py: a second run into the same folder: exit {res.returncode}, stderr {res.stderr!r}")
+        print(f"second run into a folder: {res.stderr.strip()}")
 
         # Snapshots:compression: every dataset through shuffle and deflate at that level.
         out = os.path.join(tmp, "compressed")
