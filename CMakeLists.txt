@@ -12,7 +12,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SPHTASK_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# Off by default, so that a package or an install built with plain cmake runs on any x86-64 (the
+# compiler's baseline); tools/bootstrap, the local build, turns it on. The results are the same
+# bits either way (-ffp-contract=off, no SLP); native was 11-13% faster on Zen 5 (Sedov 3D 32^3,
+# a random 48^3 box).
+option(SPHTASK_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(SPHTASK_WERROR "Treat warnings as errors" OFF)
 option(SPHTASK_TESTS "Build the tests" ON)
 option(SPHTASK_FUZZ "Build only io/ and its fuzz target (clang and libFuzzer)" OFF)
