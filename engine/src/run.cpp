@@ -147,7 +147,9 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
     last_statistics = e.time;
   };
   // (without a schedule: every step)
-  auto statistics_due = [&] { return !(statistics_dt > 0) || e.time >= next_on_schedule(start, statistics_dt, last_statistics); };
+  auto statistics_due = [&] {
+    return !(statistics_dt > 0) || e.time >= next_on_schedule(start, statistics_dt, last_statistics);
+  };
 
   // Output times strictly inside (start, t_end), explicit or on the schedule start + k dt; the
   // initial and final states are always written.

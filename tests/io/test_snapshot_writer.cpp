@@ -109,6 +109,16 @@ bool link_exists(const std::string& path, const std::string& object) {
   return h5::object_exists(file.get(), object);
 }
 
+// The particle arrays read back from a snapshot are those written, bit for bit.
+void check_read_back(const InitialConditions& ic, const Particles& p) {
+  CHECK(ic.x == p.x);
+  CHECK(ic.v == p.v);
+  CHECK(ic.m == p.m);
+  CHECK(ic.h == p.h);
+  CHECK(ic.u == p.u);
+  CHECK(ic.id == p.id);
+}
+
 }  // namespace
 
 TEST_CASE("write_snapshot then read_ic gives the same arrays, bit for bit") {
@@ -123,14 +133,11 @@ TEST_CASE("write_snapshot then read_ic gives the same arrays, bit for bit") {
   CHECK(ic.box == std::array<double, 3>{1, 0.125, 0.125});
   CHECK(ic.time == 0.05);
   CHECK_FALSE(ic.entropy_given);
-  CHECK(ic.x == p.x);
-  CHECK(ic.v == p.v);
-  CHECK(ic.m == p.m);
-  CHECK(ic.h == p.h);
-  CHECK(ic.u == p.u);
-  CHECK(ic.id == p.id);
+  check_read_back(ic, p);
   CHECK(read_dataset(path, "/PartType0/Densities") == p.rho);
 }
+
+namespace {
 
 // The filters on dataset `object` (H5Z_FILTER_* ids, in order) and whether it is chunked.
 std::pair<std::vector<int>, bool> storage(const std::string& path, const std::string& object) {
@@ -148,6 +155,8 @@ std::pair<std::vector<int>, bool> storage(const std::string& path, const std::st
   return {filters, H5Pget_layout(dcpl.get()) == H5D_CHUNKED};
 }
 
+}  // namespace
+
 TEST_CASE("write_snapshot with compression: shuffle and deflate, the same values, a smaller file") {
   const TempDir dir;
   const Particles p(20000);
@@ -155,13 +164,8 @@ TEST_CASE("write_snapshot with compression: shuffle and deflate, the same values
   packed.compression = 4;
   write_snapshot(dir.file("plain.hdf5"), plain, p.fields());
   write_snapshot(dir.file("packed.hdf5"), packed, p.fields());
-  const InitialConditions a = read_ic(dir.file("plain.hdf5")), b = read_ic(dir.file("packed.hdf5"));
-  CHECK(b.x == a.x);
-  CHECK(b.v == a.v);
-  CHECK(b.m == a.m);
-  CHECK(b.h == a.h);
-  CHECK(b.u == a.u);
-  CHECK(b.id == a.id);
+  check_read_back(read_ic(dir.file("plain.hdf5")), p);
+  check_read_back(read_ic(dir.file("packed.hdf5")), p);
   for (const char* object : {"/PartType0/Coordinates", "/PartType0/Masses", "/PartType0/ParticleIDs"}) {
     CHECK(storage(dir.file("plain.hdf5"), object) == std::pair<std::vector<int>, bool>{{}, false});
     CHECK(storage(dir.file("packed.hdf5"), object) ==
