@@ -42,9 +42,9 @@ template <class I>
   constexpr int D = I::dim;
   constexpr double g2 = I::support2;
   for (std::uint32_t j = j0; j < j_end; ++j) {
-    if (same_cell && j == i) continue;
-    const bool active_j = it.active(j);
-    if (!active_i && !active_j) continue;
+    // (a symmetric row starts after i; an active row meets every j, so the test needs no flag)
+    if (!I::symmetric && same_cell && j == i) continue;
+    if (!active_i && !it.active(j)) continue;
     std::array<double, D> dx;
     double r2 = 0;
     for (int d = 0; d < D; ++d) {
@@ -54,7 +54,7 @@ template <class I>
     // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
     const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
     if (r2 >= Hi2 && (!I::j_support || r2 >= Hj2)) continue;
-    it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j);
+    it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, it.active(j));
   }
 }
 
