@@ -1,15 +1,17 @@
 #pragma once
 // A loop over [0, n) spread over the current arena's threads, for the host-side work between two
 // fires (the re-sort). Its iterations must be independent, each writing only its own data, so
-// the result is the same for any thread count. Under TSan the loop states the edges oneTBB's
-// uninstrumented scheduler creates (tsan_annotations.hpp): the host's writes before the loop
-// happen before every iteration, and every iteration before the host goes on.
+// the result is the same for any thread count. Iterations must not allocate: a worker's
+// allocations grow its own malloc arena, which keeps the memory (Sedov 3D 64^3 peaked at 570
+// instead of 486 bytes per particle when the re-sort's workers allocated their scratch columns).
+// Under TSan the loop states the edges oneTBB's uninstrumented scheduler creates
+// (tsan_annotations.hpp): the host's writes before the loop happen before every iteration, and
+// every iteration before the host goes on.
 #include <cstddef>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
-#include <tbb/task_arena.h>
 
 #include "tasks/graph/tsan_annotations.hpp"
 
@@ -27,12 +29,5 @@ template <class F> void parallel_loop(std::size_t n, std::size_t grain, const F&
   }, tbb::simple_partitioner{});
   happens_after(&after);
 }
-
-// The workers a loop may run on, and the one running the caller: per-worker buffers allocated by
-// the host before a loop keep every allocation on the host thread (a worker's allocations grow
-// its own malloc arena, which keeps the memory: Sedov 3D 64^3 peaked at 570 instead of 486
-// bytes per particle when the re-sort's workers allocated their scratch columns).
-inline std::size_t loop_workers() { return static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()); }
-inline std::size_t loop_worker() { return static_cast<std::size_t>(tbb::this_task_arena::current_thread_index()); }
 
 }  // namespace sphtask::tasks

@@ -147,11 +147,6 @@ template <class SchemeFields> struct ParticleStore : CoreFields, SchemeFields {
     return out;
   }
 
-  // One column reordered, with scratch as its new storage (the old one is left in scratch).
-  static void permute_column(Column& col, std::span<const std::uint32_t> order, Column& scratch) {
-    gather(col, order, scratch);
-  }
-
   // The integer columns (serial: a few small columns).
   void permute_integers(std::span<const std::uint32_t> order) {
     for_each_integer_field([&](std::string_view, auto& col) {

@@ -107,16 +107,19 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 }
 
 // After a sort particles are in other blocks: the blocks' time-step summaries are redone.
-// The columns are reordered in parallel, each on its own (the same bits for any thread count),
-// into one scratch column per worker that the host allocates and frees.
+// Each column is gathered into its new order in parallel over its rows (the same bits for any
+// thread count) and takes the scratch's storage, leaving its old one as the next column's scratch:
+// one scratch column, allocated by the host, whatever the number of threads (one per worker is
+// 2 MiB each at 64^3 particles: 32 MiB at 16 threads).
 template <class S> void sort_particles(SolverState<S>& st) {
   const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
-  const std::vector<Column*> columns = st.p.columns();
-  std::vector<Column> scratch(loop_workers(), Column(order.size()));
-  parallel_loop(columns.size(), 1, [&](std::size_t k) {
-    std::remove_reference_t<decltype(st.p)>::permute_column(*columns[k], order, scratch[loop_worker()]);
-  });
-  scratch.clear();
+  Column scratch(order.size());
+  for (Column* c : st.p.columns()) {
+    const Column& from = *c;
+    parallel_loop(order.size(), 1 << 14, [&](std::size_t k) { scratch[k] = from[order[k]]; });
+    c->swap(scratch);
+  }
+  scratch = Column{};
   st.p.permute_integers(order);
   st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
