@@ -55,7 +55,8 @@ void Engine::run_until(double t_end, const std::function<void(const StepInfo&)>&
 
 FieldView Engine::field(std::string_view name) const {
   try {
-    const tasks::FieldColumns f = impl_->solver->field(name);
+    tasks::FieldColumns f;
+    impl_->arena.execute([&] { f = impl_->solver->field(name); });  // a derived field is computed in parallel
     return {f.name, f.components, f.data, f.size};
   } catch (const std::invalid_argument& e) {
     throw error(e.what());

@@ -3,12 +3,14 @@
 // the snapshot's datasets (the core ones around the scheme's), and the /HydroScheme attributes.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "tasks/graph/parallel_loop.hpp"
 #include "tasks/schemes/scheme.hpp"
 #include "tasks/solver/solver_state.hpp"
 
@@ -31,7 +33,13 @@ FieldColumns field(const SolverState<S>& st, std::string_view name, std::map<std
     if (d == name) {
       Column& out = derived[std::string(name)];
       out.resize(n);
-      st.scheme.derive(name, 0, n, out.data());
+      // In chunks over the caller's arena: u and P cost a pow per particle, and the run's
+      // statistics ask for u every hundredth of the run.
+      constexpr std::size_t chunk = 1 << 14;
+      parallel_loop((n + chunk - 1) / chunk, 1, [&](std::size_t k) {
+        const std::size_t first = k * chunk;
+        st.scheme.derive(name, first, std::min(chunk, n - first), out.data() + first);
+      });
       return {d, 1, {out.data(), nullptr, nullptr}, n};
     }
   FieldColumns view;
