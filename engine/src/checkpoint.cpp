@@ -4,44 +4,35 @@
 
 #include <fmt/format.h>
 
-#include <cstring>
-#include <span>
+#include <array>
+#include <stdexcept>
+#include <vector>
 
 #include "engine_state.hpp"
 #include "io/checkpoint_file.hpp"
 #include "run_files.hpp"
+#include "tasks/solver/checkpoint_arrays.hpp"
 
 namespace sphtask {
 
-namespace {
-
-// The engine's scalar state in a checkpoint, byte for byte.
-struct SavedEngine {
-  double time, dt_next;
-  std::int64_t steps;
-  int dimension;
-  std::array<double, 3> box;
-  std::uint64_t run_id;
-  double run_start;
-  std::int64_t run_first_step;
-  int next_snapshot;
-  double last_written;
-};
-
-}  // namespace
-
 void Engine::write_checkpoint(const std::string& path, const RunPlan& plan) const {
   const EngineState& e = *impl_;
-  const SavedEngine saved{e.time,      e.dt_next,        e.steps,         e.dimension, e.box,
-                          e.run_id,    e.run_start,      e.run_first_step, e.next_snapshot, e.last_written};
-  const tasks::Checkpoint state = e.solver->save();
-  const std::string scene = to_yaml(Scene{e.config, plan, e.ic_file});
-  std::vector<io::NamedBytes> blobs;
-  for (const auto& [name, bytes] : state) blobs.push_back({name, bytes});
-  blobs.push_back({"engine/state", std::as_bytes(std::span(&saved, 1))});
-  blobs.push_back({"engine/scene", std::as_bytes(std::span(scene.data(), scene.size()))});
+  tasks::Checkpoint state = e.solver->save();
+  tasks::put_value(state, "engine/time", e.time);
+  tasks::put_value(state, "engine/dt_next", e.dt_next);
+  tasks::put_value(state, "engine/steps", e.steps);
+  tasks::put_value(state, "engine/dimension", e.dimension);
+  tasks::put(state, "engine/box", e.box.data(), e.box.size());
+  tasks::put_value(state, "engine/run_id", e.run_id);
+  tasks::put_value(state, "engine/run_start", e.run_start);
+  tasks::put_value(state, "engine/run_first_step", e.run_first_step);
+  tasks::put_value(state, "engine/next_snapshot", e.next_snapshot);
+  tasks::put_value(state, "engine/last_written", e.last_written);
+  tasks::put_text(state, "engine/scene", to_yaml(Scene{e.config, plan, e.ic_file}));
+  std::vector<io::NamedArray> arrays;
+  for (const auto& [name, a] : state) arrays.push_back({name, {a.kind, a.size}, a.bytes});
   try {
-    io::write_checkpoint_file(path, blobs);
+    io::write_checkpoint_file(path, arrays);
   } catch (const io::OutputError& err) {
     throw output_error(err.what());
   }
@@ -50,44 +41,39 @@ void Engine::write_checkpoint(const std::string& path, const RunPlan& plan) cons
 Engine Engine::from_checkpoint(const std::string& path, RunPlan* plan, int threads) {
   tasks::Checkpoint state;
   try {
-    state = io::read_checkpoint_file(path);
+    for (auto& [name, a] : io::read_checkpoint_file(path)) state[name] = {a.type.kind, a.type.size, std::move(a.bytes)};
   } catch (const io::InputError& err) {
     throw input_error(err.what());
   }
-  auto take = [&](const std::string& name) {
-    const auto it = state.find(name);
-    if (it == state.end()) throw input_error(fmt::format("{}: not an sphtask checkpoint (no {})", path, name));
-    std::vector<std::byte> bytes = std::move(it->second);
-    state.erase(it);
-    return bytes;
-  };
-  const std::vector<std::byte> scene_bytes = take("engine/scene"), saved_bytes = take("engine/state");
-  if (saved_bytes.size() != sizeof(SavedEngine))
-    throw input_error(fmt::format("{}: engine/state has {} bytes, expected {} (another version's checkpoint?)", path,
-                                  saved_bytes.size(), sizeof(SavedEngine)));
-  SavedEngine saved;
-  std::memcpy(&saved, saved_bytes.data(), sizeof saved);
-  Scene scene = detail::scene_from_yaml(
-      std::string(reinterpret_cast<const char*>(scene_bytes.data()), scene_bytes.size()), path);
-  if (threads >= 0) scene.config.scheduler.threads = threads;
-  if (plan) *plan = scene.plan;
+  if (!state.contains("engine/scene"))
+    throw input_error(fmt::format("{}: not an sphtask checkpoint (no engine/scene)", path));
   std::unique_ptr<Impl> impl;
   try {
-    impl = std::make_unique<Impl>(scene.config, saved.dimension, saved.box, state);
+    tasks::check_checkpoint_format(state);
+    Scene scene = detail::scene_from_yaml(tasks::text_of(state, "engine/scene"), path);
+    if (threads >= 0) scene.config.scheduler.threads = threads;
+    if (plan) *plan = scene.plan;
+    std::vector<double> box;
+    tasks::restore_from(box, state, "engine/box");
+    if (box.size() != 3) throw std::invalid_argument("checkpoint: engine/box does not hold 3 values");
+    impl = std::make_unique<Impl>(scene.config, tasks::value_of<int>(state, "engine/dimension"),
+                                  std::array<double, 3>{box[0], box[1], box[2]}, state);
+    impl->time = tasks::value_of<double>(state, "engine/time");
+    impl->dt_next = tasks::value_of<double>(state, "engine/dt_next");
+    impl->steps = tasks::value_of<std::int64_t>(state, "engine/steps");
+    impl->ic_file = scene.ic_file;
+    impl->plan = scene.plan;
+    impl->run_id = tasks::value_of<std::uint64_t>(state, "engine/run_id");
+    impl->run_start = tasks::value_of<double>(state, "engine/run_start");
+    impl->run_first_step = tasks::value_of<std::int64_t>(state, "engine/run_first_step");
+    impl->next_snapshot = tasks::value_of<int>(state, "engine/next_snapshot");
+    impl->last_written = tasks::value_of<double>(state, "engine/last_written");
   } catch (const input_error& err) {
     throw input_error(fmt::format("{}: {}", path, err.what()));
+  } catch (const std::invalid_argument& err) {
+    throw input_error(fmt::format("{}: {}", path, err.what()));
   }
-  impl->time = saved.time;
-  impl->dt_next = saved.dt_next;
-  impl->steps = saved.steps;
-  impl->ic_file = scene.ic_file;
-  impl->plan = scene.plan;
   impl->resumed = true;
-  impl->run_id = saved.run_id;
-  impl->run_start = saved.run_start;
-  impl->run_first_step = saved.run_first_step;
-  impl->next_snapshot = saved.next_snapshot;
-  impl->last_written = saved.last_written;
   return Engine(std::move(impl));
 }
 

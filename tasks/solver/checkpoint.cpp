@@ -22,11 +22,6 @@ const char* viscosity_name(ViscosityModel v) {
   }
   return "?";
 }
-
-std::string text_of(const Checkpoint& s, const std::string& name) {
-  const auto it = s.find(name);
-  return it == s.end() ? std::string() : std::string(reinterpret_cast<const char*>(it->second.data()), it->second.size());
-}
 }  // namespace
 
 std::string checkpoint_signature(const HydroParams& p) {
@@ -61,20 +56,11 @@ std::string checkpoint_signature(const HydroParams& p) {
   line("dt_max", p.dt_max);
   line("block_particles", p.block_particles);
   line("cell_margin", p.cell_margin);
-  line("layout", fmt::format("BlockSlot {} SavedSolver {}", sizeof(BlockSlot), sizeof(SavedSolver)));
   return s;
 }
 
 void check_checkpoint_header(const Checkpoint& s, const HydroParams& params) {
-  std::vector<std::uint32_t> format;
-  const auto it = s.find("solver/format");
-  if (it == s.end())
-    throw std::invalid_argument(fmt::format(
-        "checkpoint: written by an older sphtask (no format version); this build reads format {}", checkpoint_format));
-  restore_from(format, s, "solver/format");
-  if (format.size() != 1 || format[0] != checkpoint_format)
-    throw std::invalid_argument(fmt::format("checkpoint: format {}, but this build reads format {}",
-                                            format.empty() ? 0 : format[0], checkpoint_format));
+  check_checkpoint_format(s);
   const std::string saved = text_of(s, "solver/signature"), mine = checkpoint_signature(params);
   if (saved == mine) return;
   // Name the first line that differs.

@@ -1,5 +1,5 @@
 #pragma once
-// A solver's state as a checkpoint (named byte strings) and back, bit for bit: every particle
+// A solver's state as a checkpoint (named, typed arrays) and back, bit for bit: every particle
 // field by name, the time bins, the cell grid and its particle ranges, the blocks' slots. Like
 // SWIFT's restart files it carries a format version and a signature of the scheme, the kernel
 // and every parameter the state depends on; a checkpoint of another format or signature is
@@ -10,48 +10,43 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "tasks/solver/checkpoint_arrays.hpp"
 #include "tasks/solver/grid_policy.hpp"
 #include "tasks/solver/solver_state.hpp"
 
 namespace sphtask::tasks {
 
-inline constexpr std::uint32_t checkpoint_format = 4;  // 3: the limiter's wake flag holds a bin; 4: cell trees
-
-// The solver's scalar state, saved byte for byte.
-struct SavedSolver {
-  TimeBins clock;
-  double h_cell_limit;
-  int graph_builds;
-  // the cell grid
-  std::array<double, 3> region_lo, region_size;
-  bool periodic;
-  double cell_width;
-  int block_particles;
-  std::uint64_t particles;
-};
-static_assert(std::is_trivially_copyable_v<SavedSolver>, "saved byte for byte");
-
-template <class T> std::vector<std::byte> bytes_of(const T* data, std::size_t n) {
-  const auto* b = reinterpret_cast<const std::byte*>(data);
-  return {b, b + n * sizeof(T)};
+// The block slots' fields, one array each over the blocks: the one list that saving and
+// restoring both read.
+template <class Fn> void for_each_slot_field(Fn&& fn) {
+  fn("drift_since_sort", [](auto& s) -> auto& { return s.drift_since_sort; });
+  fn("predicted_to", [](auto& s) -> auto& { return s.predicted_to; });
+  fn("ghost_max_iterations", [](auto& s) -> auto& { return s.ghost.max_iterations; });
+  fn("ghost_recomputed", [](auto& s) -> auto& { return s.ghost.recomputed; });
+  fn("ghost_capped", [](auto& s) -> auto& { return s.ghost.capped; });
+  fn("ghost_extrapolated", [](auto& s) -> auto& { return s.ghost.extrapolated; });
+  fn("ghost_failed", [](auto& s) -> auto& { return s.ghost.failed; });
+  fn("ghost_failed_h", [](auto& s) -> auto& { return s.ghost.failed_h; });
+  fn("ghost_failed_wcount", [](auto& s) -> auto& { return s.ghost.failed_wcount; });
+  fn("next_end", [](auto& s) -> auto& { return s.next_end; });
+  fn("min_bin", [](auto& s) -> auto& { return s.min_bin; });
+  fn("max_bin", [](auto& s) -> auto& { return s.max_bin; });
+  fn("active", [](auto& s) -> auto& { return s.active; });
+  fn("opened", [](auto& s) -> auto& { return s.opened; });
+  fn("h_max", [](auto& s) -> auto& { return s.h_max; });
+  fn("v_max", [](auto& s) -> auto& { return s.v_max; });
+  fn("a_max", [](auto& s) -> auto& { return s.a_max; });
+  fn("bad", [](auto& s) -> auto& { return s.bad; });
+  fn("slow", [](auto& s) -> auto& { return s.slow; });
+  fn("slow_dt", [](auto& s) -> auto& { return s.slow_dt; });
 }
 
-template <class T> void restore_from(std::vector<T>& out, const Checkpoint& s, const std::string& name) {
-  const auto it = s.find(name);
-  if (it == s.end() || it->second.size() % sizeof(T) != 0)
-    throw std::invalid_argument("checkpoint: missing or malformed " + name);
-  out.resize(it->second.size() / sizeof(T));
-  if (!out.empty()) std::memcpy(out.data(), it->second.data(), it->second.size());  // empty: data() may be null
-}
-
-// "key=value" lines: the scheme, the kernel and dimension, the parameters, and the byte layout of
-// what is saved byte for byte.
+// "key=value" lines: the scheme, the kernel and dimension and the parameters.
 std::string checkpoint_signature(const HydroParams& params);
 
 // Throws std::invalid_argument unless the checkpoint has this build's format and the signature
@@ -60,24 +55,37 @@ void check_checkpoint_header(const Checkpoint& s, const HydroParams& params);
 
 template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
   Checkpoint out;
-  const std::string signature = checkpoint_signature(st.prm);
-  out["solver/format"] = bytes_of(&checkpoint_format, 1);
-  out["solver/signature"] = bytes_of(signature.data(), signature.size());
+  put_value(out, "solver/format", checkpoint_format);
+  put_text(out, "solver/signature", checkpoint_signature(st.prm));
   st.p.for_each_field([&](const FieldInfo& info, std::span<const Column* const> cols) {
-    for (std::size_t k = 0; k < cols.size(); ++k)
-      out[fmt::format("particles/{}/{}", info.name, k)] = bytes_of(cols[k]->data(), cols[k]->size());
+    for (std::size_t k = 0; k < cols.size(); ++k) put(out, fmt::format("particles/{}/{}", info.name, k), *cols[k]);
   });
-  st.p.for_each_integer_field([&](std::string_view name, const auto& col) {
-    out[fmt::format("particles/{}", name)] = bytes_of(col.data(), col.size());
-  });
+  st.p.for_each_integer_field(
+      [&](std::string_view name, const auto& col) { put(out, fmt::format("particles/{}", name), col); });
+  const TimeBins& c = st.clock;
+  put_value(out, "solver/clock/t0", c.t0);
+  put_value(out, "solver/clock/tick", c.tick);
+  put_value(out, "solver/clock/time", c.time);
+  put_value(out, "solver/clock/ti_cur", c.ti_cur);
+  put_value(out, "solver/clock/ti_next", c.ti_next);
+  put_value(out, "solver/clock/global_bin", c.global_bin);
+  put_value(out, "solver/h_cell_limit", st.h_cell_limit);
+  put_value(out, "solver/graph_builds", st.graph_builds);
   const GridRegion& r = st.grid->region();
-  const SavedSolver saved{st.clock,  st.h_cell_limit, st.graph_builds,         r.lo, r.size, r.periodic,
-                          st.grid->requested_width(), st.grid->particles_per_block(), st.grid->particle_count()};
-  out["solver/state"] = bytes_of(&saved, 1);
-  const std::vector<std::uint32_t> ranges = st.grid->ranges();
-  out["solver/cell_ranges"] = bytes_of(ranges.data(), ranges.size());
-  out["solver/blocks"] = bytes_of(st.slots.data(), st.slots.size());
-  out["solver/blocks_active"] = bytes_of(st.active_before.data(), st.active_before.size());
+  put(out, "solver/grid/region_lo", r.lo.data(), r.lo.size());
+  put(out, "solver/grid/region_size", r.size.data(), r.size.size());
+  put_value(out, "solver/grid/periodic", r.periodic);
+  put_value(out, "solver/grid/cell_width", st.grid->requested_width());
+  put_value(out, "solver/grid/block_particles", st.grid->particles_per_block());
+  put_value(out, "solver/grid/particles", static_cast<std::uint64_t>(st.grid->particle_count()));
+  put(out, "solver/cell_ranges", st.grid->ranges());
+  for_each_slot_field([&](const char* name, auto get) {
+    using T = std::remove_cvref_t<decltype(get(st.slots.front()))>;
+    std::vector<T> column;
+    for (const BlockSlot& slot : st.slots) column.push_back(get(slot));
+    put(out, std::string("solver/blocks/") + name, column);
+  });
+  put(out, "solver/blocks_active", st.active_before);
   return out;
 }
 
@@ -124,26 +132,44 @@ template <class S> void restore_checkpoint(SolverState<S>& st, const Checkpoint&
   st.p.for_each_integer_field([&](std::string_view name, auto& col) {
     restore_from(col, s, fmt::format("particles/{}", name));
   });
-  std::vector<SavedSolver> saved;
-  restore_from(saved, s, "solver/state");
-  if (saved.size() != 1 || st.p.size() != n || saved[0].particles != st.p.size())
+  if (value_of<std::uint64_t>(s, "solver/grid/particles") != st.p.size() || st.p.size() != n)
     throw std::invalid_argument("checkpoint: the saved particles do not match its solver state");
-  const SavedSolver& t = saved[0];
-  bool region_ok = std::isfinite(t.cell_width) && t.cell_width > 0 && t.block_particles >= 1;
-  for (int d = 0; d < D; ++d)
-    region_ok = region_ok && std::isfinite(t.region_lo[d]) && std::isfinite(t.region_size[d]) && t.region_size[d] > 0;
+  std::vector<double> lo, size;
+  restore_from(lo, s, "solver/grid/region_lo");
+  restore_from(size, s, "solver/grid/region_size");
+  const double cell_width = value_of<double>(s, "solver/grid/cell_width");
+  const int block_particles = value_of<int>(s, "solver/grid/block_particles");
+  bool region_ok =
+      lo.size() == 3 && size.size() == 3 && std::isfinite(cell_width) && cell_width > 0 && block_particles >= 1;
+  for (int d = 0; region_ok && d < D; ++d)
+    region_ok = std::isfinite(lo[d]) && std::isfinite(size[d]) && size[d] > 0;
   if (!region_ok) throw std::invalid_argument("checkpoint: its cell grid is not valid (damaged?)");
-  st.clock = t.clock;
-  st.h_cell_limit = t.h_cell_limit;
-  st.graph_builds = t.graph_builds - 1;  // the caller's build of the graph counts again
-  st.grid = std::make_unique<CellGrid<D>>(GridRegion{t.region_lo, t.region_size, t.periodic}, t.cell_width,
-                                          t.particles, t.block_particles);
+  TimeBins& c = st.clock;
+  c.t0 = value_of<double>(s, "solver/clock/t0");
+  c.tick = value_of<double>(s, "solver/clock/tick");
+  c.time = value_of<double>(s, "solver/clock/time");
+  c.ti_cur = value_of<std::int64_t>(s, "solver/clock/ti_cur");
+  c.ti_next = value_of<std::int64_t>(s, "solver/clock/ti_next");
+  c.global_bin = value_of<int>(s, "solver/clock/global_bin");
+  st.h_cell_limit = value_of<double>(s, "solver/h_cell_limit");
+  st.graph_builds = value_of<int>(s, "solver/graph_builds") - 1;  // the caller's build of the graph counts again
+  const bool periodic = value_of<std::uint8_t>(s, "solver/grid/periodic") != 0;
+  const GridRegion region{{lo[0], lo[1], lo[2]}, {size[0], size[1], size[2]}, periodic};
+  st.grid = std::make_unique<CellGrid<D>>(region, cell_width, n, block_particles);
   std::vector<std::uint32_t> ranges;
   restore_from(ranges, s, "solver/cell_ranges");
   st.grid->restore_ranges(ranges);
-  restore_from(st.slots, s, "solver/blocks");
+  const auto blocks = static_cast<std::size_t>(st.grid->num_blocks());
+  st.slots.assign(blocks, BlockSlot{});
+  for_each_slot_field([&](const char* name, auto get) {
+    using T = std::remove_cvref_t<decltype(get(st.slots.front()))>;
+    std::vector<T> column;
+    restore_from(column, s, std::string("solver/blocks/") + name);
+    if (column.size() != blocks) throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
+    for (std::size_t b = 0; b < blocks; ++b) get(st.slots[b]) = column[b];
+  });
   restore_from(st.active_before, s, "solver/blocks_active");
-  if (st.slots.size() != static_cast<std::size_t>(st.grid->num_blocks()) || st.active_before.size() != st.slots.size())
+  if (st.active_before.size() != blocks)
     throw std::invalid_argument("checkpoint: the saved blocks do not fit the cell grid");
   validate_restored(st);
   st.bounds.assign(st.grid->node_count(), Bounds<D>{});

@@ -118,8 +118,17 @@ struct SchemeAttribute {
   std::string text;
 };
 
-// A solver's whole state as named byte strings (a checkpoint's content).
-using Checkpoint = std::map<std::string, std::vector<std::byte>>;
+// One array of a checkpoint: its elements' type as numpy spells it (kind 'f', 'i', 'u' or 's' for
+// text, and size in bytes) and the elements in this machine's byte order. The file stores each
+// as a dataset of that type (io/checkpoint_file.hpp), so no struct layout is ever saved.
+struct CheckpointArray {
+  char kind = 'u';
+  std::uint8_t size = 1;
+  std::vector<std::byte> bytes;
+};
+
+// A solver's whole state as named, typed arrays (a checkpoint's content).
+using Checkpoint = std::map<std::string, CheckpointArray>;
 
 class HydroSolver {
  public:

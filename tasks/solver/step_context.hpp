@@ -34,6 +34,8 @@ struct GhostReport {
   double failed_h = 0, failed_wcount = 0;
 };
 
+// (A checkpoint saves each field as an array over the blocks: checkpoint.hpp's for_each_slot_field
+// lists them all.)
 struct alignas(64) BlockSlot {
   double drift_since_sort = 0;  // bound on any particle's displacement since the last sort
   double predicted_to = 0;      // time the block's h, rho and pressure terms were predicted to
@@ -47,6 +49,6 @@ struct alignas(64) BlockSlot {
   std::int64_t slow = -1;       // first particle whose time step fell below dt_min
   double slow_dt = 0;
 };
-static_assert(std::is_trivially_copyable_v<BlockSlot>, "block slots are saved byte for byte");
+static_assert(std::is_trivially_copyable_v<BlockSlot>, "the host copies block slots");
 
 }  // namespace sphtask::tasks

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -131,29 +132,83 @@ TEST_CASE("a checkpoint of another format or scheme signature is refused, naming
   fs::create_directories(dir);
   e.write_checkpoint(good);
   CHECK_NOTHROW(Engine::from_checkpoint(good));
-  // Rewrites the checkpoint with one blob changed (or removed when text is empty).
-  auto edited = [&](const std::string& blob, const std::string& text) {
-    auto blobs = io::read_checkpoint_file(good);
-    if (text.empty()) blobs.erase(blob);
-    else blobs[blob] = std::vector<std::byte>(reinterpret_cast<const std::byte*>(text.data()),
-                                              reinterpret_cast<const std::byte*>(text.data() + text.size()));
-    std::vector<io::NamedBytes> out;
-    for (const auto& [name, bytes] : blobs) out.push_back({name, bytes});
+  // Rewrites the checkpoint with one array replaced (or removed when it has no type).
+  auto edited = [&](const std::string& name, const io::StoredArray& replacement) {
+    auto arrays = io::read_checkpoint_file(good);
+    if (replacement.type.kind == 0) arrays.erase(name);
+    else arrays[name] = replacement;
+    std::vector<io::NamedArray> out;
+    for (const auto& [n, a] : arrays) out.push_back({n, a.type, a.bytes});
     const std::string path = (dir / "edited.hdf5").string();
     io::write_checkpoint_file(path, out);
     return path;
   };
+  auto text = [](const std::string& t) {
+    return io::StoredArray{{'s', 1}, {reinterpret_cast<const std::byte*>(t.data()),
+                                      reinterpret_cast<const std::byte*>(t.data() + t.size())}};
+  };
   // A checkpoint made with other physics than its own scene says (or by another build).
-  auto blobs = io::read_checkpoint_file(good);
-  std::string signature(reinterpret_cast<const char*>(blobs["solver/signature"].data()), blobs["solver/signature"].size());
+  auto arrays = io::read_checkpoint_file(good);
+  const io::StoredArray& sig = arrays["solver/signature"];
+  REQUIRE(sig.type == io::ElementType{'s', 1});
+  std::string signature(reinterpret_cast<const char*>(sig.bytes.data()), sig.bytes.size());
   const std::size_t at = signature.find("eta=");
   REQUIRE(at != std::string::npos);
   signature.replace(at, signature.find('\n', at) - at, "eta=1.5");
-  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/signature", signature)),
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/signature", text(signature))),
                        doctest::Contains("made with eta=1.5, but this run has eta=1.2348"), input_error);
   // A checkpoint of the format before versions were written.
-  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/format", "")),
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/format", {{0, 0}, {}})),
                        doctest::Contains("written by an older sphtask (no format version)"), input_error);
+  // Format 4 kept its arrays as bytes, the version among them: a uint32 in four bytes.
+  const std::uint32_t four = 4;
+  const io::StoredArray old_format{{'u', 1}, {reinterpret_cast<const std::byte*>(&four),
+                                               reinterpret_cast<const std::byte*>(&four + 1)}};
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/format", old_format)),
+                       doctest::Contains("format 4, but this build reads format 5"), input_error);
+  // An array of the wrong type (the particle IDs as float64) is refused by name, not reinterpreted.
+  io::StoredArray ids = arrays["particles/id"];
+  ids.type = {'f', 8};
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("particles/id", ids)),
+                       doctest::Contains("particles/id holds 'f8' values, expected 'i8'"), input_error);
+  fs::remove_all(dir);
+}
+
+// Every array has the type of what it holds, so any HDF5 reader sees the values (and no build's
+// struct layout is in the file): positions and scalars are float64, IDs int64, texts are text.
+TEST_CASE("a checkpoint holds typed arrays, one per field and per scalar") {
+  const fs::path dir = fs::temp_directory_path() / "sphtask_restart_typed";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Engine e = Engine::from_arrays(hot_spot(), config());
+  e.step();
+  const std::string path = (dir / "checkpoint_0000000001.hdf5").string();
+  e.write_checkpoint(path);
+  const auto arrays = io::read_checkpoint_file(path);
+  const std::size_t n = e.size();
+  auto check = [&](const std::string& name, io::ElementType type, std::size_t count) {
+    CAPTURE(name);
+    REQUIRE(arrays.contains(name));
+    const io::StoredArray& a = arrays.at(name);
+    CHECK(a.type == type);
+    CHECK(a.bytes.size() == count * type.size);
+  };
+  for (int d = 0; d < 3; ++d) check("particles/x/" + std::to_string(d), {'f', 8}, n);
+  check("particles/id", {'i', 8}, n);
+  check("particles/bin", {'i', 1}, n);
+  check("solver/format", {'u', 4}, 1);
+  check("solver/clock/tick", {'f', 8}, 1);
+  check("solver/clock/ti_cur", {'i', 8}, 1);
+  check("solver/grid/periodic", {'u', 1}, 1);
+  check("solver/grid/region_size", {'f', 8}, 3);
+  check("engine/time", {'f', 8}, 1);
+  CHECK(arrays.at("engine/scene").type == io::ElementType{'s', 1});
+  // The position read back is the engine's, value for value.
+  std::vector<double> x0(n);
+  std::memcpy(x0.data(), arrays.at("particles/x/0").bytes.data(), n * sizeof(double));
+  const FieldView x = e.field("x");
+  REQUIRE(x.size == n);
+  for (std::size_t i = 0; i < n; ++i) CHECK(x0[i] == x.data[0][i]);
   fs::remove_all(dir);
 }
 

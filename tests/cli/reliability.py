@@ -179,16 +179,16 @@ def item5():
         def edit(path):
             with h5py.File(path, "r+") as f:
                 g = f["Checkpoint"]
-                g[name][...] = change(g[name][...]).view(np.uint8)
+                g[name][...] = change(g[name][...])
         return edit
 
-    def ranges(b):
-        r = b.view(np.uint32).copy()
+    def ranges(r):
+        r = r.copy()
         r[len(r) // 2] = 4000000000
         return r
 
-    def ids(b):
-        i = b.view(np.int64).copy()
+    def ids(i):
+        i = i.copy()
         i[5] = i[7]
         return i
 
