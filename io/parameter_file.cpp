@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 #include "io/error.hpp"
 
@@ -83,6 +84,35 @@ ParameterEntry parse_override(const std::string& text) {
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("-P {}: {}", text, e.msg));
   }
+}
+
+std::string emit_parameters(const std::string& comment, const std::vector<EmittedParameter>& parameters) {
+  YAML::Emitter out;
+  out << YAML::Comment(comment) << YAML::BeginMap;
+  std::string section;
+  for (const EmittedParameter& p : parameters) {
+    const std::size_t colon = p.key.find(':');
+    if (p.key.substr(0, colon) != section) {
+      if (!section.empty()) out << YAML::EndMap;
+      section = p.key.substr(0, colon);
+      out << YAML::Newline << YAML::Key << section << YAML::Value << YAML::BeginMap;
+    }
+    out << YAML::Key << p.key.substr(colon + 1) << YAML::Value;
+    const std::vector<std::string>& v = p.value.items;
+    switch (p.value.kind) {
+      case ParameterValue::Kind::number: out << v.at(0); break;
+      case ParameterValue::Kind::text: out << YAML::SingleQuoted << v.at(0); break;
+      case ParameterValue::Kind::list:
+        out << YAML::Flow << YAML::BeginSeq;
+        for (const std::string& x : v) out << x;
+        out << YAML::EndSeq;
+        break;
+    }
+  }
+  if (!section.empty()) out << YAML::EndMap;
+  out << YAML::EndMap;
+  if (!out.good()) throw std::logic_error("parameter file: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace sphtask::io

@@ -21,4 +21,21 @@ std::vector<ParameterEntry> read_parameter_text(const std::string& text, const s
 // "Section:key=value" or "Section:key=[a, b]" from the command line; throws InputError if malformed.
 ParameterEntry parse_override(const std::string& text);
 
+// A parameter as the emitter writes it: a number (as its shortest exact text, or inf), a text
+// (always quoted, so that a name such as 1.5 or yes stays a text for every YAML reader), or a
+// flow list of numbers.
+struct ParameterValue {
+  enum class Kind { number, text, list } kind = Kind::number;
+  std::vector<std::string> items;  // one for a number or a text
+};
+
+struct EmittedParameter {
+  std::string key;  // "Section:name"; a section's keys are consecutive
+  ParameterValue value;
+};
+
+// A parameter file (yaml-cpp's emitter) that read_parameter_text reads back to the same entries:
+// the comment on top, then one block map per section.
+std::string emit_parameters(const std::string& comment, const std::vector<EmittedParameter>& parameters);
+
 }  // namespace sphtask::io

@@ -49,6 +49,13 @@ const CLI::Validator non_negative(
     },
     ">= 0");
 
+// A YAML single-quoted scalar: only ' itself needs doubling.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 void add_options(CLI::App& app, Options& o) {
   app.add_option("params", o.params, "parameter file (YAML, SWIFT-style sections)");
   // A missing or unreadable IC is reported by the reader, like every other bad file.
@@ -61,6 +68,7 @@ void add_options(CLI::App& app, Options& o) {
     const char* key;
     const char* help;
     bool non_negative = false;
+    bool text = false;  // taken literally (a path may hold ": " or "#", which YAML would parse)
   };
   std::string scheme_help = "SPH scheme:";
   for (const std::string& name : sphtask::schemes()) scheme_help += " " + name;
@@ -68,7 +76,7 @@ void add_options(CLI::App& app, Options& o) {
                               Shorthand{"--t-end", "TimeIntegration:time_end", "end time"},
                               Shorthand{"--steps", "TimeIntegration:max_steps", "maximum number of steps", true},
                               Shorthand{"--snapshot-dt", "Snapshots:delta_time", "time between snapshots", true},
-                              Shorthand{"-o,--output", "Snapshots:output_dir", "output directory (default: output)"},
+                              Shorthand{"-o,--output", "Snapshots:output_dir", "output directory (default: output)", false, true},
                               Shorthand{"--cfl", "SPH:CFL_condition", "Courant factor (0.1)"},
                               Shorthand{"--eta", "SPH:resolution_eta", "resolution_eta, h = eta (m/rho)^(1/D) (1.2348)"},
                               Shorthand{"--alpha", "SPH:viscosity_alpha", "artificial viscosity alpha (0.8)"},
@@ -84,8 +92,9 @@ void add_options(CLI::App& app, Options& o) {
                               Shorthand{"--checkpoint-hours", "Restarts:delta_hours", "wall-clock hours between checkpoints", true}}) {
     const std::string key = sh.key;
     const std::string help = key == "SPH:scheme" ? scheme_help + " (gadget2 is the default)" : sh.help;
+    const bool text = sh.text;
     CLI::Option* opt = app.add_option_function<std::string>(
-        sh.flags, [&o, key](const std::string& v) { o.shorthand.push_back(key + "=" + v); },
+        sh.flags, [&o, key, text](const std::string& v) { o.shorthand.push_back(key + "=" + (text ? quoted(v) : v)); },
         help + "  [" + key + "]");
     if (sh.non_negative) opt->check(non_negative);
   }

@@ -64,7 +64,9 @@ using Values = std::vector<std::string>;
 struct Param {
   std::string_view key;
   std::function<void(Scene&, const Values&)> set;  // throws std::invalid_argument with the reason
-  std::function<std::string(const Scene&)> yaml;
+  std::function<io::ParameterValue(const Scene&)> value;
+  // The value as YAML text (the snapshots' /Parameters, comparisons between scenes).
+  std::string yaml(const Scene& s) const;
 };
 
 std::string one(const Values& v) {
@@ -107,6 +109,7 @@ std::string quoted(const std::string& text) {
 template <class Get> Param param(std::string_view key, Get get) {
   using T = std::remove_cvref_t<decltype(get(std::declval<Scene&>()))>;
   Param p{key, {}, {}};
+  using Kind = io::ParameterValue::Kind;
   p.set = [get](Scene& s, const Values& v) {
     T& field = get(s);
     if constexpr (std::is_same_v<T, double>) field = to_double(one(v));
@@ -124,20 +127,32 @@ template <class Get> Param param(std::string_view key, Get get) {
       for (int k = 0; k < 3; ++k) field[k] = to_double(v[k]);
     }
   };
-  p.yaml = [get](const Scene& s) -> std::string {
+  p.value = [get](const Scene& s) -> io::ParameterValue {
     T& field = get(const_cast<Scene&>(s));
-    if constexpr (std::is_same_v<T, double>) return number_text(field);
-    else if constexpr (std::is_same_v<T, bool>) return field ? "1" : "0";
-    else if constexpr (std::is_integral_v<T>) return fmt::format("{}", field);
-    else if constexpr (std::is_same_v<T, std::string>) return quoted(field);
-    else if constexpr (std::is_enum_v<T>) return quoted(std::string(enum_name(field)));
+    if constexpr (std::is_same_v<T, double>) return {Kind::number, {number_text(field)}};
+    else if constexpr (std::is_same_v<T, bool>) return {Kind::number, {field ? "1" : "0"}};
+    else if constexpr (std::is_integral_v<T>) return {Kind::number, {fmt::format("{}", field)}};
+    else if constexpr (std::is_same_v<T, std::string>) return {Kind::text, {field}};
+    else if constexpr (std::is_enum_v<T>) return {Kind::text, {std::string(enum_name(field))}};
     else {
-      std::string out = "[";
-      for (std::size_t k = 0; k < field.size(); ++k) out += (k ? ", " : "") + number_text(field[k]);
-      return out + "]";
+      io::ParameterValue v{Kind::list, {}};
+      for (double x : field) v.items.push_back(number_text(x));
+      return v;
     }
   };
   return p;
+}
+
+std::string Param::yaml(const Scene& s) const {
+  const io::ParameterValue v = value(s);
+  switch (v.kind) {
+    case io::ParameterValue::Kind::number: return v.items.at(0);
+    case io::ParameterValue::Kind::text: return quoted(v.items.at(0));
+    case io::ParameterValue::Kind::list: break;
+  }
+  std::string out = "[";
+  for (std::size_t k = 0; k < v.items.size(); ++k) out += (k ? ", " : "") + v.items[k];
+  return out + "]";
 }
 
 Param scheme_param() {
@@ -283,17 +298,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 }
 
 std::string to_yaml(const Scene& scene) {
-  std::string out = fmt::format("# sphtask {} used parameters (defaults included)\n", version());
-  std::string_view section;
-  for (const Param& p : table()) {
-    const std::size_t colon = p.key.find(':');
-    if (p.key.substr(0, colon) != section) {
-      section = p.key.substr(0, colon);
-      out += fmt::format("\n{}:\n", section);
-    }
-    out += fmt::format("  {}: {}\n", p.key.substr(colon + 1), p.yaml(scene));
-  }
-  return out;
+  std::vector<io::EmittedParameter> parameters;
+  for (const Param& p : table()) parameters.push_back({std::string(p.key), p.value(scene)});
+  return io::emit_parameters(fmt::format("sphtask {} used parameters (defaults included)", version()), parameters);
 }
 
 bool may_change_on_restart(std::string_view key) {

@@ -28,6 +28,8 @@ sphtask_cli_test(cli_score_gamma score_gamma.py)
 # timesteps.txt (every step) and statistics.txt (energy, momentum, mass on a schedule) beside the
 # snapshots: against the summary lines, on schedule, appended identically by a restart; the plot tool.
 sphtask_cli_test(cli_run_logs run_logs.py)
+# used_parameters.yml (yaml-cpp's emitter) as PyYAML reads it, and as sphtask's own parameter file.
+sphtask_cli_test(cli_used_parameters used_parameters.py)
 # InternalUnitSystem: /Units, each dataset's conversion factors, unchanged values; yt in kpc (3D and 2D).
 sphtask_cli_test(cli_units units.py)
 # The built-in Sod tube's snapshots: SWIFT datasets, units, Description, Time, no *.tmp; yt reads them.
