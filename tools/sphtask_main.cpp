@@ -222,9 +222,10 @@ void print_dry_run(const std::string& source, const sphtask::DryRun& d) {
              g.blocks[0], g.blocks[1], g.blocks[2], g.pair_tasks);
   fmt::print("graph: {} nodes, {} edges;", g.nodes, g.edges);
   for (const auto& [kind, count] : g.nodes_per_kind) fmt::print(" {} {}", kind, count);
-  fmt::print("\npredicted memory: {:.1f} MiB ({:.0f} bytes/particle), of which particle arrays {:.1f} MiB\n",
+  fmt::print("\npredicted memory: {:.1f} MiB peak resident ({:.0f} bytes/particle): this dry run's {:.1f} MiB "
+             "(particle arrays {:.1f} MiB) and the run's sort and output buffers\n",
              d.predicted_bytes / 1048576.0, d.predicted_bytes / static_cast<double>(d.particles),
-             d.particle_bytes / 1048576.0);
+             d.dry_run_rss / 1048576.0, d.particle_bytes / 1048576.0);
 }
 
 int fail(Exit code, const std::string& message) {

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <span>
+#include <string>
 
 #include "engine_state.hpp"
 
@@ -139,20 +141,31 @@ GraphStats graph_stats_of(const tasks::HydroSolver& solver) {
   return s;
 }
 
+// This process's peak resident memory: the kernel's high-water mark of its address space (VmHWM,
+// which starts afresh at exec), else getrusage's, which also counts whatever the launching
+// process held when it forked (a Python test's 40 MiB, say).
+std::size_t peak_resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+}
+
 DryRun dry_run_of(std::unique_ptr<EngineState> impl) {
   DryRun d;
   d.particles = impl->solver->size();
   d.dimension = impl->dimension;
   d.graph = graph_stats_of(*impl->solver);
   d.particle_bytes = impl->solver->particle_bytes();
-  // Per node and edge of a oneTBB continue_node graph, measured here on Debian 12's oneTBB 2021.8
-  // (about 300 and 50 bytes); per tree node (box, support and range: at most one per particle
-  // over the leaf size, plus the 2^D sub-cells of each cell); the sort's key, path, order and
-  // scratch columns.
-  const std::size_t cells = static_cast<std::size_t>(d.graph.cells[0]) * d.graph.cells[1] * d.graph.cells[2];
-  const std::size_t tree_nodes = (cells << d.dimension) + cells + 2 * d.particles / 32;
-  d.predicted_bytes = d.particle_bytes + d.graph.nodes * 300 + d.graph.edges * 50 +
-                      tree_nodes * (sizeof(double) * (2 * d.dimension + 1) + 4 + 16) + d.particles * 40;
+  // The run's peak is this process as the dry run left it (libraries, the IC read, the particle
+  // arrays, cells and graph: all really allocated, so measured rather than modelled) plus what
+  // only a run allocates: a re-sort's key, order and scratch column (8 + 4 + 8 bytes a
+  // particle), a derived field for the statistics and snapshots (8), and the snapshot writer's
+  // chunk buffer and HDF5's caches (about 4 MiB).
+  d.dry_run_rss = peak_resident_bytes();
+  d.predicted_bytes = d.dry_run_rss + d.particles * (8 + 4 + 8 + 8) + (std::size_t{4} << 20);
   return d;
 }
 }  // namespace
@@ -173,10 +186,6 @@ DryRun dry_run(const ParticleArrays& arrays, const Config& config) {
 
 GraphStats Engine::graph_stats() const { return graph_stats_of(*impl_->solver); }
 
-MemoryStats Engine::memory() const {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return {impl_->solver->particle_bytes(), static_cast<std::size_t>(usage.ru_maxrss) * 1024};
-}
+MemoryStats Engine::memory() const { return {impl_->solver->particle_bytes(), peak_resident_bytes()}; }
 
 }  // namespace sphtask

@@ -28,6 +28,8 @@ sphtask_cli_test(cli_score_gamma score_gamma.py)
 # timesteps.txt (every step) and statistics.txt (energy, momentum, mass on a schedule) beside the
 # snapshots: against the summary lines, on schedule, appended identically by a restart; the plot tool.
 sphtask_cli_test(cli_run_logs run_logs.py)
+# --dry-run's predicted peak memory within 20% of the run's measured peak (skipped under sanitizers).
+sphtask_cli_test(cli_dry_run_memory dry_run_memory.py)
 # used_parameters.yml (yaml-cpp's emitter) as PyYAML reads it, and as sphtask's own parameter file.
 sphtask_cli_test(cli_used_parameters used_parameters.py)
 # InternalUnitSystem: /Units, each dataset's conversion factors, unchanged values; yt in kpc (3D and 2D).

@@ -158,7 +158,7 @@ struct GraphStats {
 
 struct MemoryStats {
   std::size_t particle_bytes = 0;  // field arrays
-  std::size_t peak_rss_bytes = 0;  // whole process
+  std::size_t peak_rss_bytes = 0;  // whole process, since its exec (Linux: VmHWM)
 };
 
 // One task node: its kind (the phase it belongs to: kick1, drift, density, ghost, force, kick2,
@@ -319,7 +319,8 @@ struct DryRun {
   int dimension = 3;
   GraphStats graph;
   std::size_t particle_bytes = 0;   // field arrays
-  std::size_t predicted_bytes = 0;  // arrays, cells, graph and sort buffers (the peak of a run, roughly)
+  std::size_t dry_run_rss = 0;      // this process's peak resident memory after the dry run
+  std::size_t predicted_bytes = 0;  // the run's peak resident memory: the above plus sort and output buffers
 };
 SPHTASK_API DryRun dry_run(const std::string& ic_path, const Config& config = {});
 SPHTASK_API DryRun dry_run(const ParticleArrays& particles, const Config& config = {});
