@@ -10,5 +10,6 @@ add_library(sphtask_io STATIC
   durable_file.cpp
   parameter_file.cpp
   particle_checks.cpp
-  snapshot_writer.cpp)
+  snapshot_writer.cpp
+  xdmf_writer.cpp)
 target_link_libraries(sphtask_io PUBLIC sphtask_flags PRIVATE HDF5::HDF5 fmt::fmt yaml-cpp)

@@ -17,6 +17,7 @@ endfunction()
 
 
 add_subdirectory(io)
+add_subdirectory(xdmf)
 add_subdirectory(api)
 add_subdirectory(unit)
 add_subdirectory(physics)

@@ -14,6 +14,8 @@
 
 #include "engine_state.hpp"
 #include "io/durable_file.hpp"
+#include "io/error.hpp"
+#include "io/xdmf_writer.hpp"
 #include "output_lock.hpp"
 #include "run_files.hpp"
 #include "run_logs.hpp"
@@ -79,6 +81,22 @@ void check_plan(const RunPlan& plan, double start, std::int64_t particles, const
   }
 }
 
+}  // namespace
+
+namespace {
+// BASENAME.xmf beside the snapshots, for ParaView and VisIt: rewritten after each snapshot from the
+// run's snapshot files (a continued run's earlier ones included).
+void write_xdmf(const RunPlan& plan) {
+  std::vector<std::string> paths;
+  for (const fs::path& p : detail::snapshots_in(plan.output_dir, plan.basename)) paths.push_back(p.string());
+  try {
+    io::write_xdmf((fs::path(plan.output_dir) / (plan.basename + ".xmf")).string(), paths);
+  } catch (const io::OutputError& e) {
+    throw output_error(e.what());
+  } catch (const io::InputError& e) {
+    throw output_error(e.what());
+  }
+}
 }  // namespace
 
 RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const std::string& used_parameters) {
@@ -169,6 +187,7 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
     ++e.next_snapshot;
     e.last_written = e.time;
     replaced.discard();
+    write_xdmf(plan);
     if (observer.on_snapshot) observer.on_snapshot(path, e.time);
   };
   RunResult result;

@@ -28,6 +28,9 @@ sphtask_cli_test(cli_score_gamma score_gamma.py)
 # timesteps.txt (every step) and statistics.txt (energy, momentum, mass on a schedule) beside the
 # snapshots: against the summary lines, on schedule, appended identically by a restart; the plot tool.
 sphtask_cli_test(cli_run_logs run_logs.py)
+# BASENAME.xmf as a real reader (libXdmf 3, tests/xdmf) sees it: every snapshot's time, points and
+# datasets, value for value against h5py, after a run and after its continuation.
+sphtask_cli_test(cli_xdmf xdmf.py ${SPHTASK_XDMF_READER})
 # --dry-run's predicted peak memory within 20% of the run's measured peak (skipped under sanitizers).
 sphtask_cli_test(cli_dry_run_memory dry_run_memory.py)
 # used_parameters.yml (yaml-cpp's emitter) as PyYAML reads it, and as sphtask's own parameter file.
