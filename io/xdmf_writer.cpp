@@ -67,7 +67,10 @@ std::string data_item(const std::string& file, const Dataset& d) {
                      dims, d.number_type, d.precision, escaped(file), escaped(d.name));
 }
 
-std::string grid_of(const std::string& path) {
+}  // namespace
+
+std::string xdmf_grid(const std::string& path) {
+  h5::silence_errors();
   const detail::InputFile in = detail::open_input(path);
   const auto time = detail::read_attribute(in, "/Header", "Time");
   if (!time || time->size() != 1) in.fail("/Header", "has no Time");
@@ -90,15 +93,12 @@ std::string grid_of(const std::string& path) {
   return xml + "      </Grid>\n";
 }
 
-}  // namespace
-
-void write_xdmf(const std::string& xmf_path, const std::vector<std::string>& snapshot_paths) {
-  h5::silence_errors();
+void write_xdmf(const std::string& xmf_path, const std::vector<std::string>& grids) {
   std::string xml =
       "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
       "<Xdmf xmlns:xi=\"http://www.w3.org/2003/XInclude\" Version=\"3.0\">\n  <Domain>\n"
       "    <Grid Name=\"TimeSeries\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const std::string& p : snapshot_paths) xml += grid_of(p);
+  for (const std::string& g : grids) xml += g;
   xml += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   write_text_file(xmf_path, xml);
 }

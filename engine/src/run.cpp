@@ -84,19 +84,34 @@ void check_plan(const RunPlan& plan, double start, std::int64_t particles, const
 }  // namespace
 
 namespace {
-// BASENAME.xmf beside the snapshots, for ParaView and VisIt: rewritten after each snapshot from the
-// run's snapshot files (a continued run's earlier ones included).
-void write_xdmf(const RunPlan& plan) {
-  std::vector<std::string> paths;
-  for (const fs::path& p : detail::snapshots_in(plan.output_dir, plan.basename)) paths.push_back(p.string());
-  try {
-    io::write_xdmf((fs::path(plan.output_dir) / (plan.basename + ".xmf")).string(), paths);
-  } catch (const io::OutputError& e) {
-    throw output_error(e.what());
-  } catch (const io::InputError& e) {
-    throw output_error(e.what());
+// BASENAME.xmf beside the snapshots, for ParaView and VisIt, rewritten after each one. Each
+// snapshot's grid is read from its file once (a run of 10^5 snapshots must not reread them all
+// each time); a continued run starts from the earlier run's snapshots on disk.
+class XdmfIndex {
+ public:
+  explicit XdmfIndex(const RunPlan& plan) : plan_(plan) {}
+  // After each snapshot: the first time, every snapshot of the directory in order (a continued
+  // run's earlier ones, then this one), afterwards the new one.
+  void add(const std::string& snapshot) {
+    try {
+      if (started_) grids_.push_back(io::xdmf_grid(snapshot));
+      else
+        for (const fs::path& p : detail::snapshots_in(plan_.output_dir, plan_.basename))
+          grids_.push_back(io::xdmf_grid(p.string()));
+      started_ = true;
+      io::write_xdmf((fs::path(plan_.output_dir) / (plan_.basename + ".xmf")).string(), grids_);
+    } catch (const io::OutputError& e) {
+      throw output_error(e.what());
+    } catch (const io::InputError& e) {
+      throw output_error(e.what());
+    }
   }
-}
+
+ private:
+  const RunPlan& plan_;
+  bool started_ = false;
+  std::vector<std::string> grids_;
+};
 }  // namespace
 
 RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const std::string& used_parameters) {
@@ -181,13 +196,14 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
                      next_on_schedule(e.run_start, plan.snapshot_dt, e.time), plan.t_end});
   };
 
+  XdmfIndex xdmf(plan);
   auto snapshot = [&] {
     const std::string path = detail::snapshot_name(plan.output_dir, plan.basename, e.next_snapshot);
     write_snapshot(path);
     ++e.next_snapshot;
     e.last_written = e.time;
     replaced.discard();
-    write_xdmf(plan);
+    xdmf.add(path);
     if (observer.on_snapshot) observer.on_snapshot(path, e.time);
   };
   RunResult result;
