@@ -81,9 +81,6 @@ void check_plan(const RunPlan& plan, double start, std::int64_t particles, const
   }
 }
 
-}  // namespace
-
-namespace {
 // BASENAME.xmf beside the snapshots, for ParaView and VisIt, rewritten after each one. Each
 // snapshot's grid is read from its file once (a run of 10^5 snapshots must not reread them all
 // each time); a continued run starts from the earlier run's snapshots on disk.

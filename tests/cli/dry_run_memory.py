@@ -12,32 +12,23 @@ Sanitizer builds are skipped (exit 77): their shadow memory is not the run's.
 """
 import os
 import re
-import subprocess
-import sys
 import shutil
+import sys
 import tempfile
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import budget  # noqa: E402
+from checks import check, finish, run  # noqa: E402
 
 
-def peak_mib(args):
-    """Runs sphtask; the peak resident memory its summary reports, in MiB."""
-    out = subprocess.run(args, capture_output=True, text=True, timeout=budget.seconds(60))
-    m = re.search(r"^memory: peak ([0-9.]+) MiB", out.stdout, re.M)
-    if out.returncode != 0 or not m:
-        sys.exit(f"dry_run_memory.py: no peak memory from {' '.join(args)}:\n{out.stdout}{out.stderr}")
-    return float(m.group(1))
-
-
-def predicted_mib(args):
-    out = subprocess.run(args + ["--dry-run"], capture_output=True, text=True, timeout=budget.seconds(60))
-    m = re.search(r"predicted memory: ([0-9.]+) MiB peak resident", out.stdout)
-    if out.returncode != 0 or not m:
-        sys.exit(f"dry_run_memory.py: no prediction from {' '.join(args)} --dry-run:\n{out.stdout}{out.stderr}")
+def figure_mib(args, pattern):
+    """Runs sphtask; the MiB figure its output gives where pattern matches."""
+    out = run(args)
+    m = re.search(pattern, out, re.M)
+    if not m:
+        sys.exit(f"dry_run_memory.py: no '{pattern}' in the output of {' '.join(args)}:\n{out}")
     return float(m.group(1))
 
 
@@ -68,25 +59,21 @@ def main():
         sys.exit(77)
     binary = sys.argv[1]
     tmp = tempfile.mkdtemp(prefix="sphtask_dry_run_memory_")
-    problems = []
     try:
         box = os.path.join(tmp, "box.hdf5")
         random_box(box)
         for label, args in [("built-in Sod tube, res 16, to t = 0.1",
                              [binary, "--default-res", "16", "--t-end", "0.1", "-t", "2"]),
                             ("random 16^3 box, 20 steps", [binary, "-i", box, "--steps", "20", "-t", "2"])]:
-            predicted = predicted_mib(args + ["-o", os.path.join(tmp, "dry")])
-            peak = peak_mib(args + ["-o", os.path.join(tmp, "run")])
+            predicted = figure_mib(args + ["--dry-run", "-o", os.path.join(tmp, "dry")],
+                                   r"predicted memory: ([0-9.]+) MiB peak resident")
+            peak = figure_mib(args + ["-o", os.path.join(tmp, "run")], r"^memory: peak ([0-9.]+) MiB")
             ratio = predicted / peak
             print(f"{label}: predicted {predicted:.1f} MiB, peak {peak:.1f} MiB (ratio {ratio:.3f})")
-            if not 0.8 <= ratio <= 1.2:
-                problems.append(f"{label}: predicted {predicted:.1f} MiB for a peak of {peak:.1f} MiB")
+            check(0.8 <= ratio <= 1.2, f"{label}: predicted {predicted:.1f} MiB for a peak of {peak:.1f} MiB")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if problems:
-        for p in problems:
-            print("FAIL:", p)
-        sys.exit(1)
+    finish("--dry-run: predictions within 20% of the peaks")
 
 
 if __name__ == "__main__":

@@ -14,27 +14,17 @@ Asserts:
 """
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import budget  # noqa: E402
-
-PROBLEMS = []
-
-
-def check(ok, message):
-    if not ok:
-        PROBLEMS.append(message)
+from checks import check, finish, run  # noqa: E402
 
 
 def sphtask(binary, *args):
-    res = subprocess.run([binary] + list(args), capture_output=True, text=True, timeout=budget.seconds(60))
-    if res.returncode != 0:
-        sys.exit(f"used_parameters.py: sphtask {' '.join(args)} failed ({res.returncode}): {res.stderr.strip()}")
+    run([binary, *args])
 
 
 def main():
@@ -71,11 +61,7 @@ def main():
         check(again == text, "used_parameters.yml given back as the parameter file gives another file")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if PROBLEMS:
-        for p in PROBLEMS:
-            print("FAIL:", p)
-        sys.exit(1)
-    print("used_parameters.yml: read by PyYAML as written, and read back by sphtask to the same file")
+    finish("used_parameters.yml: read by PyYAML as written, and read back by sphtask to the same file")
 
 
 if __name__ == "__main__":

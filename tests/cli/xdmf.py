@@ -14,7 +14,6 @@ sum (to round-off: the reader adds in file order).
 import glob
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -22,21 +21,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import budget  # noqa: E402
-
-PROBLEMS = []
-
-
-def check(ok, message):
-    if not ok:
-        PROBLEMS.append(message)
-
-
-def run(args):
-    res = subprocess.run(args, capture_output=True, text=True, timeout=budget.seconds(60))
-    if res.returncode != 0:
-        sys.exit(f"xdmf.py: {' '.join(args)} failed ({res.returncode}): {res.stderr.strip()}")
-    return res.stdout
+from checks import check, finish, run  # noqa: E402
 
 
 def read_with_reader(reader, xmf):
@@ -90,11 +75,7 @@ def main():
         check(second == first + 1, f"continued: {second} grids after {first}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if PROBLEMS:
-        for p in PROBLEMS:
-            print("FAIL:", p)
-        sys.exit(1)
-    print(f"snapshot.xmf: libXdmf reads {first} and then {second} snapshots as written")
+    finish(f"snapshot.xmf: libXdmf reads {first} and then {second} snapshots as written")
 
 
 if __name__ == "__main__":
