@@ -198,6 +198,9 @@ void write_snapshot(const std::string& path, const SnapshotHeader& header,
     throw OutputError(fmt::format("{}: {}", path, e.what()));
   }
   commit_file(tmp, path);
+  // HDF5 keeps the blocks it freed on free lists of its own (1.7 MB after a 64^3 snapshot),
+  // which would stay resident through the run.
+  H5garbage_collect();
 }
 
 }  // namespace sphtask::io

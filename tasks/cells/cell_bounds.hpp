@@ -3,6 +3,7 @@
 // skip node pairs, and particles, that are out of each other's reach.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "tasks/cells/cell_grid.hpp"
@@ -11,59 +12,83 @@
 
 namespace sphtask::tasks {
 
+// Single precision, rounded outwards (boxes and supports only grow): bounds decide only what the
+// loops may skip, and larger ones skip less, never a pair in reach, so the sums keep their bits.
+// 60 bytes a node instead of 120.
 template <int D> struct Bounds {
-  std::array<double, D> lo, hi;  // bounding box of the positions (lo > hi when empty)
-  double support = 0;            // largest kernel support gamma_K h
-  int active = 0;                // particles active in this fire (individual time steps)
+  std::array<float, D> lo, hi;  // bounding box of the positions (lo > hi when empty)
+  float support = 0;            // largest kernel support gamma_K h
+  int active = 0;               // particles active in this fire (individual time steps)
   // The same of the active particles alone (with time bins): an inactive particle meets only
   // active ones, so a node without active particles needs only this much of the other.
-  std::array<double, D> active_lo, active_hi;
-  double active_support = 0;
+  std::array<float, D> active_lo, active_hi;
+  float active_support = 0;
 };
 
-template <int D> void make_empty(std::array<double, D>& lo, std::array<double, D>& hi) {
-  lo.fill(std::numeric_limits<double>::infinity());
-  hi.fill(-std::numeric_limits<double>::infinity());
+inline float rounded_down(double x) {
+  const float f = static_cast<float>(x);
+  return f > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+inline float rounded_up(double x) {
+  const float f = static_cast<float>(x);
+  return f < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
-template <int D> void extend(std::array<double, D>& lo, std::array<double, D>& hi, const std::array<double, D>& olo,
-                             const std::array<double, D>& ohi) {
+template <int D, class T> void make_empty(std::array<T, D>& lo, std::array<T, D>& hi) {
+  lo.fill(std::numeric_limits<T>::infinity());
+  hi.fill(-std::numeric_limits<T>::infinity());
+}
+
+template <int D> void extend(std::array<float, D>& lo, std::array<float, D>& hi, const std::array<float, D>& olo,
+                             const std::array<float, D>& ohi) {
   for (int d = 0; d < D; ++d) {
     lo[d] = std::min(lo[d], olo[d]);
     hi[d] = std::max(hi[d], ohi[d]);
   }
 }
 
+// The box of the positions of particles [begin, end) (active_only: of the flagged ones), rounded out.
+template <int D>
+void box_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end, bool active_only, std::array<float, D>& lo,
+            std::array<float, D>& hi) {
+  std::array<double, D> l, h;
+  make_empty<D>(l, h);
+  for (std::uint32_t i = begin; i < end; ++i) {
+    if (active_only && !p.active[i]) continue;
+    for (int d = 0; d < D; ++d) {
+      l[d] = std::min(l[d], p.x[d][i]);
+      h[d] = std::max(h[d], p.x[d][i]);
+    }
+  }
+  for (int d = 0; d < D; ++d) {
+    lo[d] = rounded_down(l[d]);
+    hi[d] = rounded_up(h[d]);
+  }
+}
+
+// The largest kernel support of particles [begin, end), rounded up.
+template <class K> float support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
+  double h_max = 0;
+  for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
+  return rounded_up(physics::kernel_gamma<K> * h_max);
+}
+
+// The same of the active particles of [begin, end).
+template <class K> float active_support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
+  double h_max = 0;
+  for (std::uint32_t i = begin; i < end; ++i)
+    if (p.active[i]) h_max = std::max(h_max, p.h[i]);
+  return rounded_up(physics::kernel_gamma<K> * h_max);
+}
+
 // Bounding box of particles [begin, end); support from their h.
 template <class K> Bounds<K::dim> bounds_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
   constexpr int D = K::dim;
   Bounds<D> b;
-  make_empty<D>(b.lo, b.hi);
+  box_of<D>(p, begin, end, false, b.lo, b.hi);
   make_empty<D>(b.active_lo, b.active_hi);
-  double h_max = 0;
-  for (std::uint32_t i = begin; i < end; ++i) {
-    for (int d = 0; d < D; ++d) {
-      b.lo[d] = std::min(b.lo[d], p.x[d][i]);
-      b.hi[d] = std::max(b.hi[d], p.x[d][i]);
-    }
-    h_max = std::max(h_max, p.h[i]);
-  }
-  b.support = physics::kernel_gamma<K> * h_max;
+  b.support = support_of<K>(p, begin, end);
   return b;
-}
-
-template <class K> double support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
-  double h_max = 0;
-  for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
-  return physics::kernel_gamma<K> * h_max;
-}
-
-// The largest kernel support of the active particles of [begin, end).
-template <class K> double active_support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
-  double h_max = 0;
-  for (std::uint32_t i = begin; i < end; ++i)
-    if (p.active[i]) h_max = std::max(h_max, p.h[i]);
-  return physics::kernel_gamma<K> * h_max;
 }
 
 // The bounds of cell c's tree nodes: leaves from their particles, parents from their children
@@ -79,14 +104,8 @@ void bound_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, s
     if (t.leaf()) {
       b = bounds_of<K>(p, t.begin, t.end);
       if (!active) continue;
-      for (std::uint32_t i = t.begin; i < t.end; ++i) {
-        if (!p.active[i]) continue;
-        ++b.active;
-        for (int d = 0; d < D; ++d) {
-          b.active_lo[d] = std::min(b.active_lo[d], p.x[d][i]);
-          b.active_hi[d] = std::max(b.active_hi[d], p.x[d][i]);
-        }
-      }
+      for (std::uint32_t i = t.begin; i < t.end; ++i) b.active += p.active[i];
+      if (b.active > 0) box_of<D>(p, t.begin, t.end, true, b.active_lo, b.active_hi);
       b.active_support = active_support_of<K>(p, t.begin, t.end);
       continue;
     }
@@ -108,7 +127,7 @@ template <class K>
 void support_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, std::vector<Bounds<K::dim>>& bounds) {
   for (std::uint32_t k = grid.root(c + 1); k-- > grid.root(c);) {
     const TreeNode& t = grid.node(k);
-    double support = 0, active_support = 0;
+    float support = 0, active_support = 0;
     if (t.leaf()) {
       support = support_of<K>(p, t.begin, t.end);
       if (bounds[k].active > 0) active_support = active_support_of<K>(p, t.begin, t.end);
@@ -124,11 +143,11 @@ void support_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c,
 
 // Squared distance from point x to box b (called per particle and sub-cell pair: kept branch-free).
 template <int D>
-[[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const std::array<double, D>& lo,
-                                          const std::array<double, D>& hi) {
+[[gnu::always_inline]] inline double gap2(const std::array<double, D>& x, const std::array<float, D>& lo,
+                                          const std::array<float, D>& hi) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double out = std::max(std::max(lo[d] - x[d], x[d] - hi[d]), 0.0);
+    const double out = std::max(std::max(double{lo[d]} - x[d], x[d] - double{hi[d]}), 0.0);
     g += out * out;
   }
   return g;
@@ -140,12 +159,13 @@ template <int D> [[gnu::always_inline]] inline double gap2(const std::array<doub
 
 // Squared distance between box a and box b moved by shift.
 template <int D>
-[[gnu::always_inline]] inline double gap2(const std::array<double, D>& alo, const std::array<double, D>& ahi,
-                                          const std::array<double, D>& blo, const std::array<double, D>& bhi,
+[[gnu::always_inline]] inline double gap2(const std::array<float, D>& alo, const std::array<float, D>& ahi,
+                                          const std::array<float, D>& blo, const std::array<float, D>& bhi,
                                           const std::array<double, D>& shift) {
   double g = 0;
   for (int d = 0; d < D; ++d) {
-    const double out = std::max(std::max(blo[d] + shift[d] - ahi[d], alo[d] - bhi[d] - shift[d]), 0.0);
+    const double out =
+        std::max(std::max(double{blo[d]} + shift[d] - double{ahi[d]}, double{alo[d]} - double{bhi[d]} - shift[d]), 0.0);
     g += out * out;
   }
   return g;

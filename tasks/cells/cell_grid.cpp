@@ -245,8 +245,10 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   // Stable counting sort by cell, then each cell's tree sorts its particles further.
   std::vector<std::uint32_t> order(n), next(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order[next[cell[i]]++] = static_cast<std::uint32_t>(i);
+  cell = {};  // before more is allocated: the sort's temporaries are a re-sort's peak of memory
   std::vector<std::uint64_t> sorted_path(n);
   for (std::size_t k = 0; k < n; ++k) sorted_path[k] = path[order[k]];
+  path = {};
   nodes_.clear();
   std::vector<std::uint64_t> path_tmp;
   std::vector<std::uint32_t> order_tmp;

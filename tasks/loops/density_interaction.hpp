@@ -32,13 +32,13 @@ template <class K, bool Symmetric, bool Curl, bool Bins> struct DensityInteracti
 
   explicit DensityInteraction(CoreFields& p)
       : m(p.m.data()), h(p.h.data()), active_flag(p.active.data()), rho(p.rho.data()), rho_dh(p.rho_dh.data()),
-        wcount(p.wcount.data()), wcount_dh(p.wcount_dh.data()), div_v(p.div_v.data()) {
+        wcount(p.wcount.data()), wcount_dh(p.wcount_dh().data()), div_v(p.div_v.data()) {
     for (int d = 0; d < D; ++d) {
       x[d] = p.x[d].data();
       v[d] = p.v_pred[d].data();
     }
     // 2D has only the z component of the curl
-    for (int k = 0; k < NC; ++k) curl[k] = p.curl_v[D == 2 ? 2 : k].data();
+    for (int k = 0; k < NC; ++k) curl[k] = p.curl_v()[D == 2 ? 2 : k].data();
   }
 
   Sums load(std::uint32_t i) const {

@@ -62,14 +62,17 @@ template <class I>
 // interaction counts them, the box's supports).
 template <class I> [[gnu::always_inline]] inline bool out_of_reach(const std::array<double, I::dim>& xi, double Hi2,
                                                                    const Bounds<I::dim>* far) {
-  return far && gap2<I::dim>(xi, *far) >= std::max(Hi2, I::j_support ? far->support * far->support : 0.0);
+  if (!far) return false;
+  const double s = far->support;  // squared in double: the float's square could round below it
+  return gap2<I::dim>(xi, *far) >= std::max(Hi2, I::j_support ? s * s : 0.0);
 }
 
 // The same for an inactive particle, which meets only far's active particles (time bins).
 template <class I>
 [[gnu::always_inline]] inline bool out_of_active_reach(const std::array<double, I::dim>& xi, double Hi2,
                                                        const Bounds<I::dim>& far) {
-  const double s2 = I::j_support ? far.active_support * far.active_support : 0.0;
+  const double s = far.active_support;
+  const double s2 = I::j_support ? s * s : 0.0;
   return gap2<I::dim>(xi, far.active_lo, far.active_hi) >= std::max(Hi2, s2);
 }
 

@@ -53,11 +53,18 @@ struct CoreFields {
   Column h;
   // the density sums (physics/density.hpp), which the h iteration and the prediction of inactive
   // particles read
-  Column rho, rho_dh, wcount, wcount_dh, div_v;
-  Vector3 curl_v;
+  Column rho, rho_dh, wcount, div_v;
   // force outputs
   Vector3 a;
   Column v_sig;
+  // Two density sums that only the ghost reads, the velocity curl and d wcount / dh, are kept in
+  // the columns of a and v_sig (SWIFT's density/force union, hydro_part.h): from a particle's drift,
+  // whose prediction of v~ is the last read of a, to its ghost, which clears a and sets v_sig,
+  // neither holds anything. Inactive particles, whose a and v_sig stay, get no density sums.
+  Vector3& curl_v() { return a; }
+  const Vector3& curl_v() const { return a; }
+  Column& wcount_dh() { return v_sig; }
+  const Column& wcount_dh() const { return v_sig; }
   // time bins: the tick at which the particle's current step began, the step's length 2^bin
   // ticks, the smallest bin among its neighbours, the smallest bin of an active neighbour that
   // wants it woken (plus one; 0: none), and whether it is updated in this fire
@@ -75,9 +82,7 @@ struct CoreFields {
     f.col("rho", p.rho);
     f.col("rho_dh", p.rho_dh);
     f.col("wcount", p.wcount);
-    f.col("wcount_dh", p.wcount_dh);
     f.col("div_v", p.div_v);
-    f.vec("curl_v", p.curl_v);
     f.vec("a", p.a);
     f.col("v_sig", p.v_sig);
   }

@@ -121,7 +121,9 @@ template <class S> void sort_particles(SolverState<S>& st) {
   }
   scratch = Column{};
   st.p.permute_integers(order);
-  st.bounds.assign(st.grid->node_count(), {});  // the trees changed: drift and ghost fill these
+  // The trees changed: drift and ghost fill these. Old ones go before more are made (not both).
+  if (st.bounds.capacity() < st.grid->node_count()) st.bounds = {};
+  st.bounds.assign(st.grid->node_count(), {});
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
   parallel_loop(st.grid->num_blocks(), 8, [&](std::size_t b) {
     BlockSlot& s = st.slots[b];
@@ -139,7 +141,9 @@ template <class S> void sort_particles(SolverState<S>& st) {
 template <class S> void regrid(SolverState<S>& st, double min_width) {
   constexpr int D = SolverState<S>::D;
   const double width = std::min(min_width, widest_cells(st));
-  st.grid = std::make_unique<CellGrid<D>>(grid_region(st, width), width, st.p.size(), st.prm.block_particles);
+  const GridRegion region = grid_region(st, width);
+  st.grid.reset();  // not two grids at once
+  st.grid = std::make_unique<CellGrid<D>>(region, width, st.p.size(), st.prm.block_particles);
   st.slots.assign(st.grid->num_blocks(), BlockSlot{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));

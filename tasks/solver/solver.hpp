@@ -85,6 +85,7 @@ template <class S> class Solver final : public HydroSolver {
   StepReport step(double t_limit, std::int64_t step, bool record) override {
     StepContext& ctx = st_.ctx;
     ctx.step = step;
+    derived_.clear();  // views of derived fields last until the next step (the API's promise)
     st_.clock.plan(ctx, t_limit);
     const Motion m = motion(st_, ctx.dt);
     double drifted = m.drifted;
@@ -155,6 +156,7 @@ template <class S> class Solver final : public HydroSolver {
 
  private:
   void regrid(double min_width) {
+    graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
     tasks::regrid(st_, min_width);
     build_graph();
   }

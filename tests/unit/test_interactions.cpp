@@ -30,12 +30,17 @@ tasks::gadget2::Force<K, Symmetric, Conduction, false> force(Store& p, double co
   return {p, p.Adot, tasks::LimiterParams{}, terms};
 }
 
-template <int D> void clear_outputs(Store& p) {
+// What the ghost does between the loops: the force accumulators cleared. The curl and d wcount/dh
+// share their columns with a and v_sig (particles.hpp), so the density sums are read before this.
+void clear_force_outputs(Store& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false>(p).clear(i);
     for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
     p.Adot[i] = p.v_sig[i] = 0;
   }
+}
+
+template <int D> void clear_density_sums(Store& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false>(p).clear(i);
 }
 
 // Equal to round-off: |a - b| <= 1e-11 (scale + max(|a|, |b|)); zeros compare equal.
@@ -43,18 +48,20 @@ bool close(double a, double b, double scale = 0) {
   return std::fabs(a - b) <= 1e-11 * (scale + std::max(std::fabs(a), std::fabs(b)));
 }
 
-// All output fields of two stores are identical bit for bit.
-void require_same_outputs(const Store& a, const Store& b) {
+// The density sums, then the force outputs, of two stores are identical bit for bit.
+void require_same_density(const Store& a, const Store& b) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     REQUIRE(a.rho[i] == b.rho[i]);
     REQUIRE(a.rho_dh[i] == b.rho_dh[i]);
     REQUIRE(a.wcount[i] == b.wcount[i]);
-    REQUIRE(a.wcount_dh[i] == b.wcount_dh[i]);
+    REQUIRE(a.wcount_dh()[i] == b.wcount_dh()[i]);
     REQUIRE(a.div_v[i] == b.div_v[i]);
-    for (int d = 0; d < 3; ++d) {
-      REQUIRE(a.curl_v[d][i] == b.curl_v[d][i]);
-      REQUIRE(a.a[d][i] == b.a[d][i]);
-    }
+    for (int d = 0; d < 3; ++d) REQUIRE(a.curl_v()[d][i] == b.curl_v()[d][i]);
+  }
+}
+void require_same_force(const Store& a, const Store& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (int d = 0; d < 3; ++d) REQUIRE(a.a[d][i] == b.a[d][i]);
     REQUIRE(a.Adot[i] == b.Adot[i]);
     REQUIRE(a.v_sig[i] == b.v_sig[i]);
   }
@@ -76,26 +83,29 @@ template <class K, bool Conduction> void symmetric_equals_two_one_sided() {
   Store sym = test::random_particles<D>(120, {1, 1, 1}, 7, 0.8);
   for (std::size_t i = 0; i < sym.size(); ++i) sym.h[i] *= 1.5;
   if (Conduction) add_conduction_inputs(sym);
-  clear_outputs<D>(sym);
+  clear_density_sums<D>(sym);
   Store one = sym;
   const Range ci{0, 70}, cj{70, 120};
   const std::array<double, D> zero{};
 
-  // Pair of cells.
+  // A pair of cells, then a cell with itself on top of the pair sums.
   tasks::pair_loop(density<K, true>(sym), ci, cj, zero, false);
   tasks::pair_loop(density<K, false>(one), ci, cj, zero, false);
   tasks::pair_loop(density<K, false>(one), cj, ci, zero, false);
+  require_same_density(sym, one);
+  tasks::pair_loop(density<K, true>(sym), ci, ci, zero, true);
+  tasks::pair_loop(density<K, false>(one), ci, ci, zero, true);
+  require_same_density(sym, one);
+
+  clear_force_outputs(sym);
+  clear_force_outputs(one);
   tasks::pair_loop(force<K, true, Conduction>(sym, 1.0), ci, cj, zero, false);
   tasks::pair_loop(force<K, false, Conduction>(one, 1.0), ci, cj, zero, false);
   tasks::pair_loop(force<K, false, Conduction>(one, 1.0), cj, ci, zero, false);
-  require_same_outputs(sym, one);
-
-  // A cell with itself, on top of the pair sums.
-  tasks::pair_loop(density<K, true>(sym), ci, ci, zero, true);
-  tasks::pair_loop(density<K, false>(one), ci, ci, zero, true);
+  require_same_force(sym, one);
   tasks::pair_loop(force<K, true, Conduction>(sym, 1.0), ci, ci, zero, true);
   tasks::pair_loop(force<K, false, Conduction>(one, 1.0), ci, ci, zero, true);
-  require_same_outputs(sym, one);
+  require_same_force(sym, one);
 
   // Not a vacuous comparison: most particles have neighbours.
   std::size_t with_neighbours = 0;
@@ -112,7 +122,7 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
   constexpr int D = K::dim;
   Store p = test::random_particles<D>(n, box, seed);
   if (Conduction) add_conduction_inputs(p);
-  clear_outputs<D>(p);
+  clear_density_sums<D>(p);
   const double h_max = *std::max_element(p.h.begin(), p.h.end());
   tasks::GridRegion region{{}, box, true};
   if (open) {
@@ -125,31 +135,34 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
   tasks::CellGrid<D> grid(region, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(p);
   const double conduction_alpha = Conduction ? 1.0 : 0.0;
-  // What a step does: boxes and supports per tree node, then all density tasks, then (the force
-  // reads rho) all force tasks.
+  // What a step does: boxes and supports per tree node, then all density tasks, the ghost's
+  // clearing of the force outputs, then (the force reads rho) all force tasks.
   std::vector<tasks::Bounds<D>> bounds(grid.node_count());
   for (int c = 0; c < grid.num_cells(); ++c) tasks::bound_cell_tree<K>(p, grid, c, bounds, false);
   for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(density<K, true>(p), grid, bounds, task, false);
-  for (const auto& task : grid.pair_tasks())
-    tasks::pair_task_loop(force<K, true, Conduction>(p, conduction_alpha), grid, bounds, task, false);
   const std::array<double, 3> images = open ? std::array<double, 3>{} : box;
   const auto rho = test::density_brute<K>(p, images);
-  const auto force = test::force_brute<K, Conduction>(p, images, 3.0, conduction_alpha);
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     REQUIRE(close(p.rho[i], rho[i].rho));
     REQUIRE(close(p.wcount[i], rho[i].wcount));
-    REQUIRE(close(p.wcount_dh[i], rho[i].wcount_dh, D * rho[i].wcount));
+    REQUIRE(close(p.wcount_dh()[i], rho[i].wcount_dh, D * rho[i].wcount));
     REQUIRE(close(p.rho_dh[i], rho[i].rho_dh, D * rho[i].rho));  // terms of both signs
     REQUIRE(close(p.div_v[i], rho[i].div_v, rho[i].rho));
     for (int k = 0; k < physics::curl_components<D>; ++k)
-      REQUIRE(close(p.curl_v[D == 2 ? 2 : k][i], rho[i].curl_v[k], rho[i].rho));
+      REQUIRE(close(p.curl_v()[D == 2 ? 2 : k][i], rho[i].curl_v[k], rho[i].rho));
+    pairs += p.wcount[i] > 0;
+  }
+  clear_force_outputs(p);
+  for (const auto& task : grid.pair_tasks())
+    tasks::pair_task_loop(force<K, true, Conduction>(p, conduction_alpha), grid, bounds, task, false);
+  const auto force = test::force_brute<K, Conduction>(p, images, 3.0, conduction_alpha);
+  for (std::size_t i = 0; i < n; ++i) {
     double a_scale = 0;
     for (int d = 0; d < D; ++d) a_scale = std::max(a_scale, std::fabs(force[i].a[d]));
     for (int d = 0; d < D; ++d) REQUIRE(close(p.a[d][i], force[i].a[d], a_scale));
     REQUIRE(close(p.Adot[i], force[i].adot));
     REQUIRE(close(p.v_sig[i], force[i].v_sig));
-    pairs += p.wcount[i] > 0;
   }
   CHECK(pairs > n / 2);
 }
@@ -167,7 +180,7 @@ template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
     for (int d = 0; d < D; ++d) base.x[d][i] = 0.45 + 0.1 * base.x[d][i];
     base.h[i] *= 0.1;
   }
-  clear_outputs<D>(base);
+  clear_density_sums<D>(base);
   const double h_max = *std::max_element(base.h.begin(), base.h.end());
   tasks::CellGrid<D> grid(tasks::GridRegion{{}, box, true}, physics::kernel_gamma<K> * h_max, n, 64);
   grid.sort(base);
@@ -191,8 +204,8 @@ template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
   };
   auto same_density = [](const Store& a, const Store& b, std::size_t i) {
     bool same = a.rho[i] == b.rho[i] && a.rho_dh[i] == b.rho_dh[i] && a.wcount[i] == b.wcount[i] &&
-                a.wcount_dh[i] == b.wcount_dh[i] && a.div_v[i] == b.div_v[i];
-    for (int d = 0; d < 3; ++d) same = same && a.curl_v[d][i] == b.curl_v[d][i];
+                a.wcount_dh()[i] == b.wcount_dh()[i] && a.div_v[i] == b.div_v[i];
+    for (int d = 0; d < 3; ++d) same = same && a.curl_v()[d][i] == b.curl_v()[d][i];
     return same;
   };
   auto same_force = [](const Store& a, const Store& b, std::size_t i) {
@@ -215,14 +228,16 @@ template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
   }
   CHECK(with_neighbours > active / 2);
 
-  // Force, from the same density results.
-  Store all_f = all, bins_f = all;
+  // Force, from the same density results, its outputs cleared as the ghost does.
+  Store forces = all;
+  clear_force_outputs(forces);
+  Store all_f = forces, bins_f = forces;
   for (const auto& task : grid.pair_tasks())
     tasks::pair_task_loop(force<K, true, false>(all_f, 0.0), grid, all_bounds, task, false);
   const tasks::gadget2::ForceTerms<K, false> terms(bins_f, physics::ViscosityParams{3.0}, 0.0);
   const tasks::gadget2::Force<K, true, false, true> bin_force{bins_f, bins_f.Adot, tasks::LimiterParams{}, terms};
   for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(bin_force, grid, bin_bounds, task, true);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(same_force(bins_f, base.active[i] ? all_f : all, i));
+  for (std::size_t i = 0; i < n; ++i) REQUIRE(same_force(bins_f, base.active[i] ? all_f : forces, i));
 }
 
 }  // namespace
