@@ -47,48 +47,44 @@ template <int D> void extend(std::array<float, D>& lo, std::array<float, D>& hi,
   }
 }
 
-// The box of the positions of particles [begin, end) (active_only: of the flagged ones), rounded out.
-template <int D>
-void box_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end, bool active_only, std::array<float, D>& lo,
-            std::array<float, D>& hi) {
-  std::array<double, D> l, h;
-  make_empty<D>(l, h);
+// The box and largest h of particles [begin, end) (active_only: of the flagged ones), in one pass,
+// and how many there are.
+template <int D> struct Extent {
+  std::array<double, D> lo, hi;  // lo > hi when empty
+  double h_max = 0;
+  int count = 0;
+  Extent() { make_empty<D>(lo, hi); }
+};
+template <int D> Extent<D> extent_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end, bool active_only) {
+  Extent<D> e;
   for (std::uint32_t i = begin; i < end; ++i) {
     if (active_only && !p.active[i]) continue;
+    ++e.count;
     for (int d = 0; d < D; ++d) {
-      l[d] = std::min(l[d], p.x[d][i]);
-      h[d] = std::max(h[d], p.x[d][i]);
+      e.lo[d] = std::min(e.lo[d], p.x[d][i]);
+      e.hi[d] = std::max(e.hi[d], p.x[d][i]);
     }
+    e.h_max = std::max(e.h_max, p.h[i]);
   }
-  for (int d = 0; d < D; ++d) {
-    lo[d] = rounded_down(l[d]);
-    hi[d] = rounded_up(h[d]);
-  }
+  return e;
 }
 
-// The largest kernel support of particles [begin, end), rounded up.
-template <class K> float support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
-  double h_max = 0;
-  for (std::uint32_t i = begin; i < end; ++i) h_max = std::max(h_max, p.h[i]);
-  return rounded_up(physics::kernel_gamma<K> * h_max);
+// An extent's box rounded out (an empty one stays empty) and its kernel support rounded up.
+template <class K>
+void round_out(const Extent<K::dim>& e, std::array<float, K::dim>& lo, std::array<float, K::dim>& hi, float& support) {
+  for (int d = 0; d < K::dim; ++d) {
+    lo[d] = rounded_down(e.lo[d]);
+    hi[d] = rounded_up(e.hi[d]);
+  }
+  support = rounded_up(physics::kernel_gamma<K> * e.h_max);
 }
 
-// The same of the active particles of [begin, end).
-template <class K> float active_support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
+// The largest kernel support of particles [begin, end) (active_only: of the flagged ones), rounded up.
+template <class K> float support_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end, bool active_only) {
   double h_max = 0;
   for (std::uint32_t i = begin; i < end; ++i)
-    if (p.active[i]) h_max = std::max(h_max, p.h[i]);
+    if (!active_only || p.active[i]) h_max = std::max(h_max, p.h[i]);
   return rounded_up(physics::kernel_gamma<K> * h_max);
-}
-
-// Bounding box of particles [begin, end); support from their h.
-template <class K> Bounds<K::dim> bounds_of(const CoreFields& p, std::uint32_t begin, std::uint32_t end) {
-  constexpr int D = K::dim;
-  Bounds<D> b;
-  box_of<D>(p, begin, end, false, b.lo, b.hi);
-  make_empty<D>(b.active_lo, b.active_hi);
-  b.support = support_of<K>(p, begin, end);
-  return b;
 }
 
 // The bounds of cell c's tree nodes: leaves from their particles, parents from their children
@@ -102,11 +98,10 @@ void bound_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c, s
     const TreeNode& t = grid.node(k);
     Bounds<D>& b = bounds[k];
     if (t.leaf()) {
-      b = bounds_of<K>(p, t.begin, t.end);
-      if (!active) continue;
-      for (std::uint32_t i = t.begin; i < t.end; ++i) b.active += p.active[i];
-      if (b.active > 0) box_of<D>(p, t.begin, t.end, true, b.active_lo, b.active_hi);
-      b.active_support = active_support_of<K>(p, t.begin, t.end);
+      round_out<K>(extent_of<D>(p, t.begin, t.end, false), b.lo, b.hi, b.support);
+      const Extent<D> a = active ? extent_of<D>(p, t.begin, t.end, true) : Extent<D>{};  // none without bins
+      round_out<K>(a, b.active_lo, b.active_hi, b.active_support);
+      b.active = a.count;
       continue;
     }
     b = bounds[t.first_child];
@@ -129,8 +124,8 @@ void support_cell_tree(const CoreFields& p, const CellGrid<K::dim>& grid, int c,
     const TreeNode& t = grid.node(k);
     float support = 0, active_support = 0;
     if (t.leaf()) {
-      support = support_of<K>(p, t.begin, t.end);
-      if (bounds[k].active > 0) active_support = active_support_of<K>(p, t.begin, t.end);
+      support = support_of<K>(p, t.begin, t.end, false);
+      if (bounds[k].active > 0) active_support = support_of<K>(p, t.begin, t.end, true);
     }
     for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch) {
       support = std::max(support, bounds[ch].support);

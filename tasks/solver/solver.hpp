@@ -190,7 +190,6 @@ template <class S> class Solver final : public HydroSolver {
     decl.phases.push_back({"kick2", per_block, [this](int b) { kick2(st_, b); }, {}});
     decl.phases.push_back({"timestep", per_block, [this](int b) { timestep(st_, b); }, {}});
     decl.phases.push_back({"collect", single, [this](int) { st_.clock.collect(st_.ctx, st_.slots); }, {}});
-    graph_.reset();  // the old graph goes first: two at once were the run's peak of memory
     graph_ = std::make_unique<TaskGraph>(std::move(decl));
     ++st_.graph_builds;
   }

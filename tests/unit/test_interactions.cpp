@@ -40,7 +40,8 @@ void clear_force_outputs(Store& p) {
 }
 
 template <int D> void clear_density_sums(Store& p) {
-  for (std::size_t i = 0; i < p.size(); ++i) tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false>(p).clear(i);
+  const tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false> sums(p);
+  for (std::size_t i = 0; i < p.size(); ++i) sums.clear(i);
 }
 
 // Equal to round-off: |a - b| <= 1e-11 (scale + max(|a|, |b|)); zeros compare equal.
