@@ -3,6 +3,9 @@
 // 1.25 kernel supports wide: k^3 particles per cell of a jittered lattice, k = 3 by default).
 // Prints per loop: candidate pairs (all i, j the loop visits), interacting pairs (r below either
 // support), ns per candidate and millions of interactions per second. Figures, not a test.
+// A gain here need not carry over to a run: there the tree's leaf pairs give shorter rows (Sedov
+// 3D 64^3: 10.5 candidates a row, 2.4 of them within reach, against 13 and 9.4 in the self loop
+// here), so what a row costs besides its pairs weighs more.
 //   bench_interactions [particles per cell side k (3)] [seconds per measurement (0.3)]
 #include <array>
 #include <chrono>
@@ -89,8 +92,10 @@ int main(int argc, char** argv) {
   const auto n = static_cast<std::uint32_t>(k * k * k);
   const Range c0{0, n}, c1{n, 2 * n};
   const std::array<double, 3> no_shift{};
-  const DensityInteraction<K, true, true, false> density(p);
-  const gadget2::Force<K, true, false, false> force(p, p.Adot, LimiterParams{},
+  // The instantiations the solver runs: with time bins (every particle active here), which also
+  // serve a shared step, and with the limiter's bookkeeping in the force loop.
+  const DensityInteraction<K, true, true, true> density(p);
+  const gadget2::Force<K, true, false, true> force(p, p.Adot, LimiterParams{},
                                                       gadget2::ForceTerms<K, false>(p, sphtask::physics::ViscosityParams{}, 0));
 
   std::printf("cubic spline 3D, %u particles per cell (k = %d), eta 1.2348, cell width %.2f kernel supports\n", n, k,
