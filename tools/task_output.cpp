@@ -24,7 +24,8 @@ TimelineWriter::TimelineWriter(const std::string& path, const std::string& steps
   } catch (const std::exception&) {
     throw input_error(fmt::format("--timeline-steps {}: expected A:B, A: or A (step numbers)", steps));
   }
-  if (first_ < 1 || last_ < first_) throw input_error(fmt::format("--timeline-steps {}: empty range", steps));
+  if (first_ < 1) throw input_error(fmt::format("--timeline-steps {}: steps are numbered from 1", steps));
+  if (last_ < first_) throw input_error(fmt::format("--timeline-steps {}: empty range (B before A)", steps));
   rows_ = open_or_throw(path);
   edges_ = open_or_throw(path.substr(0, path.rfind(".csv")) + ".edges.csv");
   rows_ << "step,graph,node,kind,index,particles,thread,t0_ns,t1_ns\n";

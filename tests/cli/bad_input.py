@@ -168,6 +168,10 @@ def cases():
         ("malformed parameter file", "params:SPH: [1, 2\n", [], [r"params\.yml"]),
         ("bad parameter value", "params:SPH:\n  CFL_condition: fast\n", [], [r"CFL_condition", r"fast"]),
         ("unknown -P key", "valid", ["-P", "Hydro:gamma=1.4"], [r"Hydro:gamma"]),
+        ("--timeline-steps from step 0", "valid", ["--timeline", "tl.csv", "--timeline-steps", "0:5"],
+         [r"--timeline-steps 0:5", r"numbered from 1"]),
+        ("--timeline-steps 5:2", "valid", ["--timeline", "tl.csv", "--timeline-steps", "5:2"],
+         [r"--timeline-steps 5:2", r"empty range"]),
         ("output directory not creatable", "valid", ["-o", "NOTADIR"], [r"cannot create the output directory"], 4),
         ("all particles at one point", one_point, [], [r"smoothing length", r"particle ID"], 3),
     ]
