@@ -40,9 +40,11 @@ template <class S> void kick1(SolverState<S>& st, int b) {
   }
 }
 
-// Predicted state of the inactive particles of block b at time t (SWIFT's hydro_predict_extra):
-// h and rho from the last velocity divergence, the scheme's pressure terms from them.
-template <class S> void predict(SolverState<S>& st, int b, double t, double h_limit) {
+// Predicted state of block b's particles at time t (SWIFT's hydro_predict_extra): h and rho from
+// the last velocity divergence, the scheme's pressure terms from them. With h_only_if_active (the
+// drift, where p.active is this fire's) an active particle gets only h, the h iteration's first
+// guess: the density loop and the ghost compute its rho and pressure anew (an exp and a pow saved).
+template <class S> void predict(SolverState<S>& st, int b, double t, double h_limit, bool h_only_if_active = false) {
   constexpr int D = SolverState<S>::D;
   BlockSlot& s = st.slots[b];
   const double dt = t - s.predicted_to;
@@ -52,6 +54,7 @@ template <class S> void predict(SolverState<S>& st, int b, double t, double h_li
   auto& p = st.p;
   for (std::uint32_t i = r.begin; i < r.end; ++i) {
     p.h[i] = std::min(physics::predict_h<D>(p.h[i], p.div_v[i], dt), h_limit);
+    if (h_only_if_active && p.active[i]) continue;
     p.rho[i] *= std::exp(-p.div_v[i] * dt);
     st.scheme.predict_pressure(i);
   }
@@ -87,9 +90,8 @@ template <class S> void drift(SolverState<S>& st, int b) {
     for (int d = 0; d < D; ++d) p.v_pred[d][i] = p.v[d][i] + p.a[d][i] * to_end;
     st.scheme.predict(i, to_end);
   }
-  // h, rho and pressure of the inactive particles at the end of the step; the active ones get
-  // their density anew (their predicted h is the iteration's first guess).
-  predict(st, b, ctx.t_end, ctx.h_cell_limit);
+  // h, rho and pressure of the inactive particles at the end of the step; h alone of the active ones.
+  predict(st, b, ctx.t_end, ctx.h_cell_limit, true);
   const DensityInteraction<K, true, true, true> sums(p);
   for (std::uint32_t i = r.begin; i < r.end; ++i)
     if (p.active[i]) sums.clear(i);
