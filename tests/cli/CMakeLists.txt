@@ -65,3 +65,6 @@ sphtask_cli_test(cli_reliability reliability.py)
 sphtask_cli_test(cli_full_disk full_disk.py)
 # Restarts with real signals: exit code 5 and a checkpoint on SIGTERM, --restart bitwise equal, a second SIGINT ends at once.
 sphtask_cli_test(cli_restart restart.py)
+# tools/hot_spots on the built-in tube: samples against the run's CPU time, tables consistent,
+# the neighbour loops on top; errors and the command's exit status.
+sphtask_cli_test(cli_hot_spots hot_spots.py)
