@@ -15,10 +15,21 @@ inline double half_kick(double q, double q_dot, double dt) { return q + q_dot * 
 
 inline double drift(double x, double v, double dt) { return x + v * dt; }
 
-// The smoothing length predicted to the end of the drift from dh/dt = h div v / D, a better start
-// for the iteration than the old h (SWIFT's hydro_predict_extra).
-template <int D> inline double predict_h(double h, double div_v, double dt) {
-  return h * std::exp(div_v * dt / D);
+// The rate at which a particle's SPH density changes, d ln rho / dt = -f div v: differentiating
+// rho_i = sum_j m_j W(r_ij, h_i) in time, with h_i held to a fixed neighbour number (SH02 eq. 6),
+// gives d rho_i / dt = f_i sum_j m_j v_ij . grad_i W_ij(h_i) = -f_i rho_i div v_i, where div v is
+// the estimate at fixed h and f = 1 / (1 + h/(D rho) d rho/dh) the grad-h factor (SH02 eq. 8).
+// (Exact for equal masses; with unequal ones the neighbour number weighs particles, rho masses.)
+// Without f the prediction overshoots where f is far from 1: at the centre of a Sedov blast (3D,
+// 32^3) it made rho fall 31% faster than the particle's density sums did.
+inline double density_log_rate(double div_v, double f) { return -f * div_v; }
+
+// The density and the smoothing length predicted dt ahead at that rate (SWIFT's
+// hydro_predict_extra): for inactive particles in the force loops, and as the h iteration's first
+// guess.
+inline double predict_rho(double rho, double log_rate, double dt) { return rho * std::exp(log_rate * dt); }
+template <int D> inline double predict_h(double h, double log_rate, double dt) {
+  return h * std::exp(-log_rate * dt / D);
 }
 
 }  // namespace sphtask::physics

@@ -15,6 +15,7 @@
 //   kick(i, dt)                   its thermal variable's half kick (the solver kicks v)
 //   predict(i, to_end)            its predicted thermal variable at the step's end
 //   predict_pressure(i)           pressure terms of a particle whose h and rho were predicted
+//   grad_h_factor(i)              f = 1 / Omega of its last density evaluation (1 without grad-h terms)
 //   end_force(i)                  end of the force sums
 //   timestep(i)                   its time-step criterion
 //   bad_value(i) -> name | null   the watchdog's check of its fields

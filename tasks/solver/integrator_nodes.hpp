@@ -40,8 +40,9 @@ template <class S> void kick1(SolverState<S>& st, int b) {
   }
 }
 
-// Predicted state of block b's particles at time t (SWIFT's hydro_predict_extra): h and rho from
-// the last velocity divergence, the scheme's pressure terms from them. With h_only_if_active (the
+// Predicted state of block b's particles at time t (SWIFT's hydro_predict_extra): h and rho at the
+// rate of the last density evaluation (physics::density_log_rate), the scheme's pressure terms
+// from them. With h_only_if_active (the
 // drift, where p.active is this fire's) an active particle gets only h, the h iteration's first
 // guess: the density loop and the ghost compute its rho and pressure anew (an exp and a pow saved).
 template <class S> void predict(SolverState<S>& st, int b, double t, double h_limit, bool h_only_if_active = false) {
@@ -53,9 +54,10 @@ template <class S> void predict(SolverState<S>& st, int b, double t, double h_li
   const Range r = st.block_range(b);
   auto& p = st.p;
   for (std::uint32_t i = r.begin; i < r.end; ++i) {
-    p.h[i] = std::min(physics::predict_h<D>(p.h[i], p.div_v[i], dt), h_limit);
+    const double rate = physics::density_log_rate(p.div_v[i], st.scheme.grad_h_factor(i));
+    p.h[i] = std::min(physics::predict_h<D>(p.h[i], rate, dt), h_limit);
     if (h_only_if_active && p.active[i]) continue;
-    p.rho[i] *= std::exp(-p.div_v[i] * dt);
+    p.rho[i] = physics::predict_rho(p.rho[i], rate, dt);
     st.scheme.predict_pressure(i);
   }
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "../support/brute_force.hpp"
+#include "tasks/physics/integrator.hpp"
 #include "../support/random_particles.hpp"
 #include "tasks/solver/hydro_solver.hpp"
 
@@ -136,7 +137,65 @@ template <int D> void graph_equals_brute_force() {
   }
 }
 
+// The density predicted for a particle dt ahead (physics::predict_rho at density_log_rate) against
+// its density sum after the particles moved by v dt and h was solved again: the prediction is the
+// sum's own first-order change, so its error is second order in dt (halving dt quarters it), and
+// without the grad-h factor f the rate is off by 1 - f, a first-order error.
+template <int D> void predicted_density_is_second_order() {
+  const std::array<double, 3> box{1, 1, 1};
+  tasks::HydroParams prm = params<D>(1.0);
+  prm.h_tolerance = exact_sums_tolerance;
+  test::Store start = test::random_particles<D>(D == 3 ? 3000 : 800, box, 17, 1.0);
+  // A smooth periodic flow that compresses and shears: div v ~ 2 pi 0.3 of either sign. Equal
+  // masses: h keeps the neighbour number (h^D wcount) fixed, and f is the factor of the mass
+  // density's sums, which is the same constraint only when the masses are equal.
+  constexpr double two_pi = 6.283185307179586;
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    start.m[i] = 1;
+    for (int d = 0; d < D; ++d)
+      start.v[d][i] = 0.3 * std::sin(two_pi * start.x[d][i]) + 0.2 * std::sin(two_pi * start.x[(d + 1) % D][i]);
+  }
+  auto solve = [&](const test::Store& p) {
+    auto solver = tasks::make_hydro_solver(test::initial(p), prm);
+    solver->initialise();
+    test::Store q = test::particles_of(*solver);
+    std::vector<std::size_t> by_id(q.size());  // ids are 1..n
+    for (std::size_t k = 0; k < q.size(); ++k) by_id[q.id[k] - 1] = k;
+    return std::pair{q, by_id};
+  };
+  const auto [q0, at0] = solve(start);
+  // mean |predicted / summed - 1| after dt, with the factor f or without it
+  auto errors = [&](double dt) {
+    test::Store moved = start;
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      for (int d = 0; d < D; ++d) moved.x[d][i] = std::fmod(moved.x[d][i] + moved.v[d][i] * dt + 1.0, 1.0);
+    const auto [q1, at1] = solve(moved);
+    double with_f = 0, without_f = 0;
+    for (std::size_t i = 0; i < start.size(); ++i) {
+      const std::size_t k0 = at0[i], k1 = at1[i];
+      const double rate = physics::density_log_rate(q0.div_v[k0], q0.f[k0]);
+      with_f += std::fabs(physics::predict_rho(q0.rho[k0], rate, dt) / q1.rho[k1] - 1);
+      without_f += std::fabs(physics::predict_rho(q0.rho[k0], -q0.div_v[k0], dt) / q1.rho[k1] - 1);
+    }
+    const double n = static_cast<double>(start.size());
+    return std::pair{with_f / n, without_f / n};
+  };
+  const double dt = 0.01;  // density changes of ~2%, moves of ~0.05 spacing
+  const auto [f1, nof1] = errors(dt);
+  const auto [f2, nof2] = errors(dt / 2);
+  INFO("D=", D, " mean error with f ", f1, " -> ", f2, " at dt/2; without f ", nof1, " -> ", nof2);
+  CHECK(f1 / f2 == doctest::Approx(4).epsilon(0.25));
+  CHECK(nof1 / nof2 == doctest::Approx(2).epsilon(0.25));
+  CHECK(f1 < nof1);
+}
+
 }  // namespace
+
+TEST_CASE("the predicted density: second order in dt with the grad-h factor, first order without") {
+  predicted_density_is_second_order<1>();
+  predicted_density_is_second_order<2>();
+  predicted_density_is_second_order<3>();
+}
 
 TEST_CASE("the density of a uniform lattice: the exact kernel sum, and the lattice density to 1e-3") {
   // With ~60 neighbours (eta 1.33) the cubic spline's lattice sum is within 1.5e-4 of the lattice

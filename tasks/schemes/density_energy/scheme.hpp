@@ -85,6 +85,8 @@ template <class K> class Scheme {
   void predict(std::uint32_t i, double to_end) const {
     p_.u_pred[i] = std::max(p_.u[i] + p_.u_dt[i] * to_end, 0.5 * p_.u[i]);
   }
+  // f = 1 / Omega of the last density evaluation (the predictions' density rate).
+  double grad_h_factor(std::uint32_t i) const { return p_.f[i]; }
   void predict_pressure(std::uint32_t i) const {
     const double P = pressure(p_.u_pred[i], p_.rho[i], prm_.gamma);
     p_.pterm[i] = p_.f[i] * P / (p_.rho[i] * p_.rho[i]);

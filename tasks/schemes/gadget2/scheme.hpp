@@ -117,6 +117,8 @@ template <class K> class Scheme {
     p_.A_pred[i] = std::max(p_.A[i] + p_.Adot[i] * to_end, 0.5 * p_.A[i]);
   }
   // The pressure terms of a particle whose h and rho were predicted (hydro_predict_extra).
+  // f = 1 / Omega of the last density evaluation (the predictions' density rate).
+  double grad_h_factor(std::uint32_t i) const { return p_.f[i]; }
   void predict_pressure(std::uint32_t i) const {
     const double g = prm_.gamma;
     const double P = physics::pressure_from_entropy(p_.A_pred[i], p_.rho[i], g);
