@@ -11,8 +11,9 @@ one shared step (--global-dt), and individual steps without the limiter
   - the limiter matters: without it the energy error is more than ten times larger, and the
     front is farther from the exact radius.
 Why CFL 0.05: the energy error is the integration's and falls with the step. Measured at res 24
-with CFL 0.1 (not asserted): limiter 2.2e-3, shared step 0.94e-3, no limiter +121% and the front 7%
-short; at CFL 0.05 see the printed figures.
+with CFL 0.1 (not asserted): limiter 1.2e-3 (2.0e-3 before inactive particles' h and rho were
+predicted with the grad-h factor), shared step 0.83e-3, no limiter +9.2% and the front 5.9% beyond
+the exact radius; at CFL 0.05 see the printed figures.
 """
 import os
 import re
