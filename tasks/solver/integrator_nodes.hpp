@@ -42,9 +42,9 @@ template <class S> void kick1(SolverState<S>& st, int b) {
 
 // Predicted state of block b's particles at time t (SWIFT's hydro_predict_extra): h and rho at the
 // rate of the last density evaluation (physics::density_log_rate), the scheme's pressure terms
-// from them. With h_only_if_active (the
-// drift, where p.active is this fire's) an active particle gets only h, the h iteration's first
-// guess: the density loop and the ghost compute its rho and pressure anew (an exp and a pow saved).
+// from them. With h_only_if_active (the drift, where p.active is this fire's) an active particle
+// gets only h, the h iteration's first guess: the density loop and the ghost compute its rho and
+// pressure anew (an exp and a pow saved).
 template <class S> void predict(SolverState<S>& st, int b, double t, double h_limit, bool h_only_if_active = false) {
   constexpr int D = SolverState<S>::D;
   BlockSlot& s = st.slots[b];

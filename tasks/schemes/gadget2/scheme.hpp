@@ -116,9 +116,9 @@ template <class K> class Scheme {
   void predict(std::uint32_t i, double to_end) const {
     p_.A_pred[i] = std::max(p_.A[i] + p_.Adot[i] * to_end, 0.5 * p_.A[i]);
   }
-  // The pressure terms of a particle whose h and rho were predicted (hydro_predict_extra).
   // f = 1 / Omega of the last density evaluation (the predictions' density rate).
   double grad_h_factor(std::uint32_t i) const { return p_.f[i]; }
+  // The pressure terms of a particle whose h and rho were predicted (hydro_predict_extra).
   void predict_pressure(std::uint32_t i) const {
     const double g = prm_.gamma;
     const double P = physics::pressure_from_entropy(p_.A_pred[i], p_.rho[i], g);
