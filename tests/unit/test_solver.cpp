@@ -1,12 +1,13 @@
 // The solver's first pass through the task graph: lattice densities, the h iteration's target,
-// and density and force equal to the O(N^2) reference at the converged h.
+// density and force equal to the O(N^2) reference at the converged h, and the density predicted
+// from it against the sums after the particles move.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 
 #include "../support/brute_force.hpp"
-#include "tasks/physics/integrator.hpp"
 #include "../support/random_particles.hpp"
+#include "tasks/physics/integrator.hpp"
 #include "tasks/solver/hydro_solver.hpp"
 
 using namespace sphtask;
