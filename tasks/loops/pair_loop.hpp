@@ -34,27 +34,44 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 //   end(i, acc)           stores i's accumulators
 
 // Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, cj.end): the inner
-// loop of every neighbour loop.
+// loop of every neighbour loop. Candidates are tested a block at a time without a branch (in a
+// run about three in four are out of reach, an unpredictable branch each), then those in reach
+// are visited in j order with the same dx and r2, so the sums keep their bits.
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
                                             double Hi2, bool active_i, typename I::Acc& acc, std::uint32_t j0,
                                             std::uint32_t j_end, bool same_cell) {
   constexpr int D = I::dim;
   constexpr double g2 = I::support2;
-  for (std::uint32_t j = j0; j < j_end; ++j) {
-    // (a symmetric row starts after i; an active row meets every j, so the test needs no flag)
-    if (!I::symmetric && same_cell && j == i) continue;
-    if (!active_i && !it.active(j)) continue;
-    std::array<double, D> dx;
-    double r2 = 0;
-    for (int d = 0; d < D; ++d) {
-      dx[d] = xi[d] - it.x[d][j];
-      r2 += dx[d] * dx[d];
+  constexpr std::uint32_t block = 64;
+  std::uint32_t js[block];
+  double r2s[block];
+  std::array<double, D> dxs[block];
+  for (std::uint32_t jb = j0; jb < j_end; jb += block) {
+    const std::uint32_t stop = std::min(j_end, jb + block);
+    std::uint32_t found = 0;
+    for (std::uint32_t j = jb; j < stop; ++j) {
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const double dx = xi[d] - it.x[d][j];
+        dxs[found][d] = dx;
+        r2 += dx * dx;
+      }
+      // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
+      bool keep = r2 < Hi2;
+      if constexpr (I::j_support) keep |= r2 < g2 * it.h[j] * it.h[j];
+      // (a symmetric row starts after i; an active row meets every j, so the test needs no flag)
+      if constexpr (!I::symmetric) keep &= !(same_cell && j == i);
+      keep &= active_i || it.active(j);
+      js[found] = j;
+      r2s[found] = r2;
+      found += keep;  // the next candidate overwrites this one unless it is kept
     }
-    // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
-    const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
-    if (r2 >= Hi2 && (!I::j_support || r2 >= Hj2)) continue;
-    it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, it.active(j));
+    for (std::uint32_t f = 0; f < found; ++f) {
+      const std::uint32_t j = js[f];
+      const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
+      it.pair(acc, i, j, dxs[f], r2s[f], Hi2, Hj2, active_i, it.active(j));
+    }
   }
 }
 
