@@ -195,9 +195,11 @@ class Progress {
     fmt::print("conservation: E/E0 - 1 = {:.3e}, |P - P0| / sum m|v| = {:.3e}\n",
                (end.kinetic + end.thermal) / (start.kinetic + start.thermal) - 1,
                end.momentum_scale > 0 ? dp / end.momentum_scale : 0.0);
-    fmt::print("graph: {} cells in {} blocks, {} nodes, {} edges, built {} time(s), last in {:.2f} ms\n",
+    fmt::print("graph: {} cells in {} blocks, {} nodes, {} edges, built {} time(s), last in {:.2f} ms; estimated "
+               "work/critical path {:.1f}{}\n",
                g.cells[0] * g.cells[1] * g.cells[2], g.blocks[0] * g.blocks[1] * g.blocks[2], g.nodes, g.edges,
-               g.builds, 1e3 * g.build_seconds);
+               g.builds, 1e3 * g.build_seconds, g.parallelism,
+               g.prioritised ? ", so ready nodes run longest path first" : "");
   }
 
  private:

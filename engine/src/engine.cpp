@@ -136,6 +136,8 @@ GraphStats graph_stats_of(const tasks::HydroSolver& solver) {
   s.pair_tasks = g.pair_tasks;
   s.build_seconds = graph.build_seconds();
   s.builds = g.graph_builds;
+  s.prioritised = graph.prioritised();
+  s.parallelism = graph.estimated_parallelism();
   for (const std::string& kind : graph.kinds()) s.nodes_per_kind.emplace_back(kind, 0);
   for (const tasks::GraphNode& n : graph.nodes()) ++s.nodes_per_kind[n.kind].second;
   return s;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <numeric>
 #include <stdexcept>
 
 #include "tasks/graph/tsan_annotations.hpp"
@@ -25,6 +26,34 @@ char graph_built = 0;
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+double weight_of(const std::vector<double>& weights, int index) {
+  return weights.empty() ? 1.0 : weights[static_cast<std::size_t>(index)];
+}
+
+// The longest weighted path from each node to a node without successors, itself included (the
+// graph is acyclic; nodes are not in topological order: a fan-in is made after its successor).
+std::vector<double> longest_paths(const std::vector<std::vector<Slot>>& successors, const std::vector<double>& weight) {
+  const std::size_t n = successors.size();
+  std::vector<int> waiting(n, 0);  // successors not yet done
+  std::vector<std::vector<Slot>> predecessors(n);
+  for (Slot k = 0; k < n; ++k) {
+    waiting[k] = static_cast<int>(successors[k].size());
+    for (Slot next : successors[k]) predecessors[next].push_back(k);
+  }
+  std::vector<double> path(weight);
+  std::vector<Slot> ready;
+  for (Slot k = 0; k < n; ++k)
+    if (waiting[k] == 0) ready.push_back(k);
+  while (!ready.empty()) {
+    const Slot k = ready.back();
+    ready.pop_back();
+    for (Slot next : successors[k]) path[k] = std::max(path[k], weight[k] + path[next]);
+    for (Slot prev : predecessors[k])
+      if (--waiting[prev] == 0) ready.push_back(prev);
+  }
+  return path;
 }
 
 // What a later phase waits for: per block, the nodes to wait for (a single node's are the fan-out
@@ -58,32 +87,20 @@ TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
   auto phases = std::make_shared<std::vector<Phase>>(std::move(decl.phases));
   std::vector<NodeTiming>* timings = &timings_;
 
-  // Nodes are named by their slot: the index of their timing and of their TSan sync address.
-  auto add = [&](int kind, int index, std::function<void()> work) -> Slot {
+  // Nodes are named by their slot: the index of their timing and of their TSan sync address. They
+  // are made once the whole graph is known, with their priority.
+  std::vector<std::function<void()>> works;
+  std::vector<double> weights;
+  auto add = [&](int kind, int index, std::function<void()> work, double weight = 0) -> Slot {
     const Slot slot = nodes_.size();
     nodes_.push_back({kind, index});
     timings_.emplace_back();
     impl->successors.emplace_back();
-    impl->nodes.emplace_back(impl->graph, [impl, timings, slot, work = std::move(work)](const Msg&) {
-      happens_after(&graph_built);
-      happens_after(&impl->sync[slot]);
-      if (!impl->recording) {
-        work();
-      } else {
-        const std::int64_t t0 = now_ns();
-        work();
-        NodeTiming& r = (*timings)[slot];
-        r.t0 = t0;
-        r.t1 = now_ns();
-        r.thread = tbb::this_task_arena::current_thread_index();
-      }
-      for (Slot next : impl->successors[slot]) happens_before(&impl->sync[next]);
-      happens_before(&impl->done);
-    });
+    works.push_back(std::move(work));
+    weights.push_back(weight);
     return slot;
   };
   auto edge = [&](Slot from, Slot to) {
-    tbb::flow::make_edge(impl->nodes[from], impl->nodes[to]);
     impl->successors[from].push_back(to);
     ++edges_;
   };
@@ -159,7 +176,7 @@ TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
     Frontier mine(nb);
     if (p.shape == PhaseShape::per_block) {
       for (int b = 0; b < nb; ++b) {
-        const Slot node = add(ph, b, body_of(ph, b));
+        const Slot node = add(ph, b, body_of(ph, b), weight_of(decl.block_weights, b));
         for (Slot s : preds[b]) edge(s, node);
         mine[b] = {node};
       }
@@ -167,7 +184,7 @@ TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
       // Each pair task waits for the last node on every block it touches, then becomes it.
       Frontier& last = preds;
       for (int t = 0; t < static_cast<int>(decl.pair_task_blocks.size()); ++t) {
-        const Slot node = add(ph, t, body_of(ph, t));
+        const Slot node = add(ph, t, body_of(ph, t), weight_of(decl.pair_task_weights, t));
         std::vector<Slot> from;
         for (int b : decl.pair_task_blocks[t]) {
           from.insert(from.end(), last[b].begin(), last[b].end());
@@ -181,6 +198,46 @@ TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
     }
     done.push_back({p.kind, false, 0, std::move(mine)});
   }
+
+  // Where the estimated critical path is long against the work per worker (a dense clump whose
+  // cell is one long chain), each node gets a priority: its longest weighted path to the step's
+  // end (itself included), so that a ready node on the critical path runs first (list
+  // scheduling's usual rule). Ranked, because TBB's priorities are integers (0: none). Elsewhere
+  // none: TBB's priority queue costs about a microsecond a node, a lot for steps of few particles.
+  const std::vector<double> path = longest_paths(impl->successors, weights);
+  const double work = std::accumulate(weights.begin(), weights.end(), 0.0);
+  const double critical = path.empty() ? 0.0 : *std::max_element(path.begin(), path.end());
+  const int workers = tbb::this_task_arena::max_concurrency();
+  parallelism_ = critical > 0 ? work / critical : 0.0;
+  prioritised_ = workers > 1 && critical * 2 * workers > work;
+  std::vector<double> levels = path;
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  for (Slot k = 0; k < works.size(); ++k) {
+    const auto rank = std::lower_bound(levels.begin(), levels.end(), path[k]) - levels.begin();
+    const auto priority = prioritised_ ? static_cast<tbb::flow::node_priority_t>(rank + 1) : tbb::flow::no_priority;
+    impl->nodes.emplace_back(
+        impl->graph,
+        [impl, timings, slot = k, work = std::move(works[k])](const Msg&) {
+          happens_after(&graph_built);
+          happens_after(&impl->sync[slot]);
+          if (!impl->recording) {
+            work();
+          } else {
+            const std::int64_t t0 = now_ns();
+            work();
+            NodeTiming& r = (*timings)[slot];
+            r.t0 = t0;
+            r.t1 = now_ns();
+            r.thread = tbb::this_task_arena::current_thread_index();
+          }
+          for (Slot next : impl->successors[slot]) happens_before(&impl->sync[next]);
+          happens_before(&impl->done);
+        },
+        priority);
+  }
+  for (Slot k = 0; k < works.size(); ++k)
+    for (Slot next : impl->successors[k]) tbb::flow::make_edge(impl->nodes[k], impl->nodes[next]);
 
   impl->sync.assign(impl->nodes.size(), 0);
   happens_before(&graph_built);

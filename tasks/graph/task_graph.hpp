@@ -37,6 +37,9 @@ struct Phase {
 struct GraphDeclaration {
   int num_blocks = 0;
   std::vector<std::vector<int>> pair_task_blocks;  // touched blocks of each pair task, in chain order
+  // Estimated cost of each block's node and of each pair task's (empty: all equal): they only set
+  // the order in which ready nodes run (the longest path to the step's end first).
+  std::vector<double> block_weights, pair_task_weights;
   std::vector<Phase> phases;
 };
 
@@ -72,6 +75,10 @@ class TaskGraph {
   const std::vector<std::vector<std::size_t>>& successors() const;
   std::size_t edges() const { return edges_; }
   double build_seconds() const { return build_seconds_; }
+  // Whether ready nodes run in the order of their estimated paths to the step's end.
+  bool prioritised() const { return prioritised_; }
+  // The declared weights' total over the longest weighted path: the parallelism the graph offers.
+  double estimated_parallelism() const { return parallelism_; }
   // Timings of the last fire with record_timeline set (one per node).
   const std::vector<NodeTiming>& timings() const { return timings_; }
 
@@ -84,6 +91,8 @@ class TaskGraph {
   std::vector<NodeTiming> timings_;
   std::size_t edges_ = 0;
   double build_seconds_ = 0;
+  bool prioritised_ = false;
+  double parallelism_ = 0;
 };
 
 }  // namespace sphtask::tasks

@@ -166,7 +166,16 @@ template <class S> class Solver final : public HydroSolver {
     using enum PhaseShape;
     GraphDeclaration decl;
     decl.num_blocks = st_.grid->num_blocks();
-    for (const PairTask<D>& t : st_.grid->pair_tasks()) decl.pair_task_blocks.push_back(t.touched);
+    // Costs for the order of ready nodes: the particles a node updates (a pair of cells: both).
+    const CellGrid<D>& grid = *st_.grid;
+    auto cell_size = [&](std::uint32_t c) { return double(grid.cell_end(int(c)) - grid.cell_begin(int(c))); };
+    for (int b = 0; b < decl.num_blocks; ++b) decl.block_weights.push_back(1.0 + grid.block_end(b) - grid.block_begin(b));
+    for (const PairTask<D>& t : grid.pair_tasks()) {
+      decl.pair_task_blocks.push_back(t.touched);
+      double w = 1;
+      for (const CellPair<D>& cp : t.pairs) w += cp.is_self() ? cell_size(cp.ci) : cell_size(cp.ci) + cell_size(cp.cj);
+      decl.pair_task_weights.push_back(w);
+    }
     decl.phases.push_back({"kick1", per_block, [this](int b) { kick1(st_, b); }, {}});
     decl.phases.push_back({"drift", per_block, [this](int b) { drift(st_, b); }, {}});
     for (int k = 0; k < static_cast<int>(S::loops.size()); ++k) {

@@ -154,6 +154,10 @@ struct GraphStats {
   std::vector<std::pair<std::string, std::size_t>> nodes_per_kind;
   double build_seconds = 0;     // of the latest graph
   int builds = 0;               // graphs built so far (one per cell-grid geometry)
+  // Whether the latest graph runs ready nodes longest estimated path first (its critical path is
+  // long against the work per thread: a dense clump), and that estimate of work / critical path.
+  bool prioritised = false;
+  double parallelism = 0;
 };
 
 struct MemoryStats {
