@@ -1,5 +1,7 @@
 // Flow-graph overhead: build time and fire time per node of the step graph of a box of about
-// n particles, with empty node bodies, so only the scheduling is measured.
+// n particles, with empty node bodies, so only the scheduling is measured; then the same graph
+// with one block declared heavy enough that its nodes get priorities (the cost of oneTBB's
+// priority queue, which the graph therefore uses only where the critical path is long).
 //   bench_graph [particles (default 250000)] [block particles (default 256)] [fires (default 50)]
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -38,25 +40,31 @@ int main(int argc, char** argv) {
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 16);
   std::printf("particles %zu, cells %d, blocks %d, pair tasks %zu\n", n, grid.num_cells(), grid.num_blocks(),
               grid.pair_tasks().size());
-  for (int threads : {1, 2, 4}) {
-    tbb::task_arena arena(threads);
-    arena.execute([&] {
-      const auto t0 = std::chrono::steady_clock::now();
-      TaskGraph g(decl);
-      const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::vector<double> times;
-      for (int k = 0; k < fires; ++k) {
-        const auto f0 = std::chrono::steady_clock::now();
-        g.fire(false);
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count());
-      }
-      std::sort(times.begin(), times.end());
-      const double median = times[times.size() / 2];
-      const double nodes = static_cast<double>(g.nodes().size());
-      std::printf("threads %d: %zu nodes, %zu edges; build %.2f ms (%.3f us/node); fire median %.3f ms "
-                  "(%.3f us/node, %.3f core-us/node)\n",
-                  threads, g.nodes().size(), g.edges(), 1e3 * build, 1e6 * build / nodes, 1e3 * median,
-                  1e6 * median / nodes, 1e6 * median * threads / nodes);
-    });
+  for (bool heavy : {false, true}) {
+    if (heavy) {
+      decl.block_weights.assign(static_cast<std::size_t>(decl.num_blocks), 1.0);
+      decl.block_weights[0] = 1e9;
+    }
+    for (int threads : {1, 2, 4}) {
+      tbb::task_arena arena(threads);
+      arena.execute([&] {
+        const auto t0 = std::chrono::steady_clock::now();
+        TaskGraph g(decl);
+        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::vector<double> times;
+        for (int k = 0; k < fires; ++k) {
+          const auto f0 = std::chrono::steady_clock::now();
+          g.fire(false);
+          times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count());
+        }
+        std::sort(times.begin(), times.end());
+        const double median = times[times.size() / 2];
+        const double nodes = static_cast<double>(g.nodes().size());
+        std::printf("threads %d%s: %zu nodes, %zu edges; build %.2f ms (%.3f us/node); fire median %.3f ms "
+                    "(%.3f us/node, %.3f core-us/node)\n",
+                    threads, g.prioritised() ? ", priorities" : "", g.nodes().size(), g.edges(), 1e3 * build,
+                    1e6 * build / nodes, 1e3 * median, 1e6 * median / nodes, 1e6 * median * threads / nodes);
+      });
+    }
   }
 }
