@@ -36,7 +36,8 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 // Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, cj.end): the inner
 // loop of every neighbour loop. Candidates are tested a block at a time without a branch (in a
 // run about three in four are out of reach, an unpredictable branch each), then those in reach
-// are visited in j order with the same dx and r2, so the sums keep their bits.
+// are visited in j order, their dx and r2 computed again the same way, so the sums keep their
+// bits. (Keeping dx and r2 from the test instead cost the 10^5 clump 8%: five stores a candidate.)
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
                                             double Hi2, bool active_i, typename I::Acc& acc, std::uint32_t j0,
@@ -45,8 +46,6 @@ template <class I>
   constexpr double g2 = I::support2;
   constexpr std::uint32_t block = 64;
   std::uint32_t js[block];
-  double r2s[block];
-  std::array<double, D> dxs[block];
   for (std::uint32_t jb = j0; jb < j_end; jb += block) {
     const std::uint32_t stop = std::min(j_end, jb + block);
     std::uint32_t found = 0;
@@ -54,7 +53,6 @@ template <class I>
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
         const double dx = xi[d] - it.x[d][j];
-        dxs[found][d] = dx;
         r2 += dx * dx;
       }
       // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
@@ -64,13 +62,18 @@ template <class I>
       if constexpr (!I::symmetric) keep &= !(same_cell && j == i);
       keep &= active_i || it.active(j);
       js[found] = j;
-      r2s[found] = r2;
       found += keep;  // the next candidate overwrites this one unless it is kept
     }
     for (std::uint32_t f = 0; f < found; ++f) {
       const std::uint32_t j = js[f];
+      std::array<double, D> dx;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - it.x[d][j];
+        r2 += dx[d] * dx[d];
+      }
       const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
-      it.pair(acc, i, j, dxs[f], r2s[f], Hi2, Hj2, active_i, it.active(j));
+      it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, it.active(j));
     }
   }
 }
