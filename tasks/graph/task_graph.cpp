@@ -203,8 +203,8 @@ TaskGraph::TaskGraph(GraphDeclaration decl) : impl_(std::make_unique<Impl>()) {
   // cell is one long chain), each node gets a priority: its longest weighted path to the step's
   // end (itself included), so that a ready node on the critical path runs first (list
   // scheduling's usual rule). Ranked, because TBB's priorities are integers (0: none). Elsewhere
-  // none: a fire with priorities costs 1.5 us a node against 0.13 (bench_graph, 2 threads), a lot for
-  // steps of few particles. (Priorities on the heavy paths alone gained less on the clump.)
+  // none: a fire with priorities costs 1.5 us a node against 0.13 (bench_graph, 2 threads), a
+  // lot for steps of few particles. (Priorities on the heavy paths alone gained less on the clump.)
   const std::vector<double> path = longest_paths(impl->successors, weights);
   const double work = std::accumulate(weights.begin(), weights.end(), 0.0);
   const double critical = path.empty() ? 0.0 : *std::max_element(path.begin(), path.end());
