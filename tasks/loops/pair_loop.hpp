@@ -38,10 +38,12 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 // run about three in four are out of reach, an unpredictable branch each), then those in reach
 // are visited in j order, their dx and r2 computed again the same way, so the sums keep their
 // bits. (Keeping dx and r2 from the test instead cost the 10^5 clump 8%: five stores a candidate.)
+// i's accumulators are loaded (begun) only once a pair is found: most rows find none, and a row
+// without pairs leaves them as they were.
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
-                                            double Hi2, bool active_i, typename I::Acc& acc, std::uint32_t j0,
-                                            std::uint32_t j_end, bool same_cell) {
+                                            double Hi2, bool active_i, typename I::Acc& acc, bool& begun,
+                                            std::uint32_t j0, std::uint32_t j_end, bool same_cell) {
   constexpr int D = I::dim;
   constexpr double g2 = I::support2;
   constexpr std::uint32_t block = 64;
@@ -63,6 +65,10 @@ template <class I>
       keep &= active_i || it.active(j);
       js[found] = j;
       found += keep;  // the next candidate overwrites this one unless it is kept
+    }
+    if (found > 0 && !begun) {
+      acc = it.begin(i);
+      begun = true;
     }
     for (std::uint32_t f = 0; f < found; ++f) {
       const std::uint32_t j = js[f];
@@ -115,9 +121,11 @@ void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>
     const bool active_i = it.active(i);
     if (!I::symmetric && !active_i) continue;
     if (!active_i && far && out_of_active_reach<I>(xi, Hi2, *far)) continue;
-    auto acc = it.begin(i);
-    pair_row(it, i, xi, Hi2, active_i, acc, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell);
-    if (active_i) it.end(i, acc);
+    typename I::Acc acc{};  // (loaded when the row finds a pair)
+    bool begun = false;
+    pair_row(it, i, xi, Hi2, active_i, acc, begun, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end,
+             same_cell);
+    if (begun && active_i) it.end(i, acc);
   }
 }
 
@@ -141,7 +149,8 @@ void gather_node(const I& it, std::uint32_t i, const std::array<double, I::dim>&
   if (out_of_reach<I>(xi, Hi2, &bounds[k])) return;
   const TreeNode& t = grid.node(k);
   if (t.leaf()) {
-    pair_row(it, i, xi, Hi2, true, acc, t.begin, t.end, same_cell);
+    bool begun = true;  // (the gather loads i's sums once for all leaves)
+    pair_row(it, i, xi, Hi2, true, acc, begun, t.begin, t.end, same_cell);
     return;
   }
   for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch)
