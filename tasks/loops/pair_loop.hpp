@@ -38,8 +38,9 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 // run about three in four are out of reach, an unpredictable branch each), then those in reach
 // are visited in j order, their dx and r2 computed again the same way, so the sums keep their
 // bits. (Keeping dx and r2 from the test instead cost the 10^5 clump 8%: five stores a candidate.)
-// i's accumulators are loaded (begun) only once a pair is found: most rows find none, and a row
-// without pairs leaves them as they were.
+// i's accumulators are loaded (begun) only once a pair is found, since a row without pairs leaves
+// them as they were: a quarter of all rows find none on Sedov 3D and the 10^5 clump (5% on the
+// box; 10-21 candidates a row, 22-24% of them in reach).
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
                                             double Hi2, bool active_i, typename I::Acc& acc, bool& begun,
