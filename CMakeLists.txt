@@ -38,10 +38,15 @@ add_library(sphtask_flags INTERFACE)
 # symmetric pair update gives the bits of its two one-sided halves. GCC 12's SLP vectorizer fuses
 # a product pair such as dv.dx and dv x dx (2D) into vfmsubadd even with -ffp-contract=off, and
 # whether it does depends on inlining, so it is off too (tools/compare_builds shows the bits).
-target_compile_options(sphtask_flags INTERFACE -Wall -Wextra -ffp-contract=off
+# sqrt need not set errno (nothing reads it): with errno a sqrt is a branch to a libm call, and a
+# loop over pairs with a branch in it is not vectorised (pair_loop.hpp's batches). The values are
+# the same: sqrt rounds correctly in either form.
+target_compile_options(sphtask_flags INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno
   $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize> $<$<BOOL:${SPHTASK_WERROR}>:-Werror>)
 if(SPHTASK_NATIVE)
-  target_compile_options(sphtask_flags INTERFACE -march=native)
+  # 256-bit lanes: on Zen 5 the pair loops' batches (gathers) ran 7-9% faster than in 512-bit
+  # lanes and 3-5% faster than in 128-bit ones (the 10^5 clump, a 48^3 box).
+  target_compile_options(sphtask_flags INTERFACE -march=native -mprefer-vector-width=256)
 endif()
 if(SPHTASK_SANITIZE)
   # -O1, as the sanitizers advise: their builds compile in half the time of -O2 and check the same.

@@ -60,31 +60,50 @@ template <class K, bool Symmetric, bool Curl, bool Bins> struct DensityInteracti
   bool active(std::uint32_t i) const { return !Bins || active_flag[i]; }
 
   struct Acc {
-    std::array<double, D> v;
-    double h_inv, m;
+    double m;
     Sums s;
   };
-  Acc begin(std::uint32_t i) const {
-    Acc a;
-    for (int d = 0; d < D; ++d) a.v[d] = v[d][i];
-    a.h_inv = 1.0 / h[i];
-    a.m = m[i];
-    a.s = load(i);
-    return a;
-  }
-  void pair(Acc& a, std::uint32_t, std::uint32_t j, const std::array<double, D>& dx, double r2, double Hi2, double Hj2,
-            bool active_i, bool active_j) const {
+  Acc begin(std::uint32_t i) const { return {m[i], load(i)}; }
+  // Both particles' kernel terms and the velocity products of a pair (pair_loop.hpp's PairList).
+  struct Batch {
+    double w_i[pair_batch], w_dh_i[pair_batch], dw_r_i[pair_batch];
+    double w_j[pair_batch], w_dh_j[pair_batch], dw_r_j[pair_batch];
+    double dvdx[pair_batch], curl[NC > 0 ? NC : 1][pair_batch];
+  };
+  void term(Batch& b, std::uint32_t f, std::uint32_t i, std::uint32_t j, const std::array<double, D>& dx,
+            double r2) const {
     using namespace physics;
     const double r = std::sqrt(r2);
     const double r_inv = safe_inverse(r);
     std::array<double, D> dv;
-    for (int d = 0; d < D; ++d) dv[d] = a.v[d] - v[d][j];
-    const double dvdx = dot<D>(dv, dx);
-    const auto cr = Curl ? cross<D>(dv, dx) : std::array<double, NC>{};
-    if (active_i && r2 < Hi2) density_accumulate<D, Curl>(a.s, m[j], density_term<K>(r, r_inv, a.h_inv), dvdx, cr);
+    for (int d = 0; d < D; ++d) dv[d] = v[d][i] - v[d][j];
+    b.dvdx[f] = dot<D>(dv, dx);
+    if constexpr (Curl) {
+      const auto cr = cross<D>(dv, dx);
+      for (int k = 0; k < NC; ++k) b.curl[k][f] = cr[k];
+    }
+    const DensityTerm ti = density_term<K>(r, r_inv, 1.0 / h[i]);
+    b.w_i[f] = ti.w;
+    b.w_dh_i[f] = ti.w_dh;
+    b.dw_r_i[f] = ti.dw_r;
+    if constexpr (Symmetric) {
+      const DensityTerm tj = density_term<K>(r, r_inv, 1.0 / h[j]);
+      b.w_j[f] = tj.w;
+      b.w_dh_j[f] = tj.w_dh;
+      b.dw_r_j[f] = tj.dw_r;
+    }
+  }
+  void apply(Acc& a, std::uint32_t, std::uint32_t j, const std::array<double, D>&, double r2, double Hi2, double Hj2,
+             bool active_i, bool active_j, const Batch& b, std::uint32_t f) const {
+    using namespace physics;
+    std::array<double, NC> cr{};
+    if constexpr (Curl)
+      for (int k = 0; k < NC; ++k) cr[k] = b.curl[k][f];
+    if (active_i && r2 < Hi2)
+      density_accumulate<D, Curl>(a.s, m[j], DensityTerm{b.w_i[f], b.w_dh_i[f], b.dw_r_i[f]}, b.dvdx[f], cr);
     if (Symmetric && active_j && r2 < Hj2) {
       Sums sj = load(j);
-      density_accumulate<D, Curl>(sj, a.m, density_term<K>(r, r_inv, 1.0 / h[j]), dvdx, cr);
+      density_accumulate<D, Curl>(sj, a.m, DensityTerm{b.w_j[f], b.w_dh_j[f], b.dw_r_j[f]}, b.dvdx[f], cr);
       store(j, sj);
     }
   }

@@ -51,44 +51,50 @@ template <class K, bool Symmetric, bool Bins, class Terms> struct ForceInteracti
   bool active(std::uint32_t i) const { return !Bins || active_flag[i]; }
 
   struct Acc {
-    std::array<double, D> v, a;
-    Side s;
+    std::array<double, D> a;
     double m, rate, vsig;
     LimiterView::Acc lim;
   };
   Acc begin(std::uint32_t i) const {
     Acc acc;
-    for (int d = 0; d < D; ++d) {
-      acc.v[d] = v[d][i];
-      acc.a[d] = a[d][i];
-    }
-    acc.s = terms.side(i);
+    for (int d = 0; d < D; ++d) acc.a[d] = a[d][i];
     acc.m = m[i];
     acc.rate = rate[i];
     acc.vsig = v_sig[i];
     acc.lim = Bins ? limiter.begin(i) : LimiterView::Acc{0, 0};
     return acc;
   }
-  void pair(Acc& acc, std::uint32_t i, std::uint32_t j, const std::array<double, D>& dx, double r2, double, double,
-            bool active_i, bool active_j) const {
+  // The scheme's terms of a pair (pair_loop.hpp's PairList).
+  struct Batch {
+    double acc[pair_batch], rate_i[pair_batch], rate_j[pair_batch], v_sig[pair_batch];
+  };
+  void term(Batch& b, std::uint32_t f, std::uint32_t i, std::uint32_t j, const std::array<double, D>& dx,
+            double r2) const {
     const double r = std::sqrt(r2);
     std::array<double, D> dv;
-    for (int d = 0; d < D; ++d) dv[d] = acc.v[d] - v[d][j];
-    const auto t = terms.term(r, safe_inverse(r), physics::dot<D>(dv, dx), acc.s, terms.side(j));
-    const double mj = m[j];
+    for (int d = 0; d < D; ++d) dv[d] = v[d][i] - v[d][j];
+    const auto t = terms.term(r, safe_inverse(r), physics::dot<D>(dv, dx), terms.side(i), terms.side(j));
+    b.acc[f] = t.acc;
+    b.rate_i[f] = t.rate_i;
+    b.rate_j[f] = t.rate_j;
+    b.v_sig[f] = t.v_sig;
+  }
+  void apply(Acc& acc, std::uint32_t i, std::uint32_t j, const std::array<double, D>& dx, double, double, double,
+             bool active_i, bool active_j, const Batch& b, std::uint32_t f) const {
+    const double mj = m[j], t_acc = b.acc[f], v_sig_ij = b.v_sig[f];
     if (active_i) {
-      for (int d = 0; d < D; ++d) acc.a[d] -= mj * t.acc * dx[d];
-      acc.rate += mj * t.rate_i;
-      acc.vsig = std::max(acc.vsig, t.v_sig);
+      for (int d = 0; d < D; ++d) acc.a[d] -= mj * t_acc * dx[d];
+      acc.rate += mj * b.rate_i[f];
+      acc.vsig = std::max(acc.vsig, v_sig_ij);
     }
     if constexpr (Symmetric) {
       if (active_j) {
-        for (int d = 0; d < D; ++d) a[d][j] += acc.m * t.acc * dx[d];
-        rate[j] += acc.m * t.rate_j;
-        v_sig[j] = std::max(v_sig[j], t.v_sig);
+        for (int d = 0; d < D; ++d) a[d][j] += acc.m * t_acc * dx[d];
+        rate[j] += acc.m * b.rate_j[f];
+        v_sig[j] = std::max(v_sig[j], v_sig_ij);
       }
     }
-    if constexpr (Bins) limiter.pair<Symmetric>(acc.lim, i, j, active_i, active_j, t.v_sig, limits);
+    if constexpr (Bins) limiter.pair<Symmetric>(acc.lim, i, j, active_i, active_j, v_sig_ij, limits);
   }
   void end(std::uint32_t i, const Acc& acc) const {
     for (int d = 0; d < D; ++d) a[d][i] = acc.a[d];

@@ -16,6 +16,9 @@
 
 namespace sphtask::tasks {
 
+// The pairs whose terms are evaluated together (a structure of arrays in each interaction).
+inline constexpr std::uint32_t pair_batch = 256;
+
 struct Range {
   std::uint32_t begin, end;
 };
@@ -29,28 +32,79 @@ inline double safe_inverse(double r) { return r > 0 ? 1.0 / r : 0.0; }
 //   support2              (H / h)^2 of the kernel
 //   x[d][i], h[i]         positions and smoothing lengths
 //   active(i)             whether i's sums are updated in this fire (individual time steps)
+//   Batch                 pair_batch pairs' terms, a structure of arrays
+//   term(batch, f, i, j, dx, r2)   what pair f contributes to i and j, into batch: pure, it reads
+//                         only fields the loop does not write
 //   begin(i) -> Acc       i's accumulators (loaded)
-//   pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j)   one pair within reach
+//   apply(acc, i, j, dx, r2, Hi2, Hj2, active_i, active_j, batch, f)   adds pair f's terms
 //   end(i, acc)           stores i's accumulators
 
-// Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, cj.end): the inner
+// Pairs in reach, in the order they are added: rows of i, each in j order. Their terms are
+// evaluated together in one loop without a branch or a store to particles, which the compiler
+// runs in SIMD lanes (a row alone has 3-5 pairs in reach: too few to fill the lanes), then added
+// row by row in that order, so every sum keeps the bits of one pair at a time.
+struct PairList {
+  std::uint32_t n = 0;
+  std::uint32_t i[pair_batch], j[pair_batch];
+};
+
+template <class I>
+std::array<double, I::dim> separation(const I& it, std::uint32_t i, std::uint32_t j,
+                                      const std::array<double, I::dim>& shift, double& r2) {
+  std::array<double, I::dim> dx;
+  r2 = 0;
+  for (int d = 0; d < I::dim; ++d) {
+    dx[d] = (it.x[d][i] - shift[d]) - it.x[d][j];
+    r2 += dx[d] * dx[d];
+  }
+  return dx;
+}
+
+// Evaluates and adds the listed pairs (x_j seen + shift), then empties the list.
+template <class I> void run_pairs(const I& it, PairList& list, const std::array<double, I::dim>& shift) {
+  constexpr double g2 = I::support2;
+  const std::uint32_t n = list.n;
+  typename I::Batch terms;  // (a local: its stores provably miss the particles' fields)
+  for (std::uint32_t f = 0; f < n; ++f) {
+    double r2;
+    const auto dx = separation(it, list.i[f], list.j[f], shift, r2);
+    it.term(terms, f, list.i[f], list.j[f], dx, r2);
+  }
+  for (std::uint32_t f = 0; f < n;) {
+    const std::uint32_t i = list.i[f];
+    const bool active_i = it.active(i);
+    const double Hi2 = g2 * it.h[i] * it.h[i];
+    auto acc = it.begin(i);
+    for (; f < n && list.i[f] == i; ++f) {
+      const std::uint32_t j = list.j[f];
+      double r2;
+      const auto dx = separation(it, i, j, shift, r2);
+      const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
+      it.apply(acc, i, j, dx, r2, Hi2, Hj2, active_i, it.active(j), terms, f);
+    }
+    if (active_i) it.end(i, acc);
+  }
+  list.n = 0;
+}
+
+// Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, j_end): the inner
 // loop of every neighbour loop. Candidates are tested a block at a time without a branch (in a
-// run about three in four are out of reach, an unpredictable branch each), then those in reach
-// are visited in j order, their dx and r2 computed again the same way, so the sums keep their
-// bits. (Keeping dx and r2 from the test instead cost the 10^5 clump 8%: five stores a candidate.)
-// i's accumulators are loaded (begun) only once a pair is found, since a row without pairs leaves
-// them as they were: a quarter of all rows find none on Sedov 3D and the 10^5 clump (5% on the
-// box; 10-21 candidates a row, 22-24% of them in reach).
+// run about three in four are out of reach, an unpredictable branch each) and those in reach are
+// listed; a full list is run first. (A row without pairs then leaves i's sums as they were: a
+// quarter of all rows on Sedov 3D and the 10^5 clump, 5% on the box; 10-21 candidates a row,
+// 22-24% of them in reach.)
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
-                                            double Hi2, bool active_i, typename I::Acc& acc, bool& begun,
-                                            std::uint32_t j0, std::uint32_t j_end, bool same_cell) {
+                                            double Hi2, bool active_i, std::uint32_t j0, std::uint32_t j_end,
+                                            bool same_cell, PairList& list, const std::array<double, I::dim>& shift) {
   constexpr int D = I::dim;
   constexpr double g2 = I::support2;
   constexpr std::uint32_t block = 64;
-  std::uint32_t js[block];
+  static_assert(block <= pair_batch);
   for (std::uint32_t jb = j0; jb < j_end; jb += block) {
+    if (list.n + block > pair_batch) run_pairs(it, list, shift);
     const std::uint32_t stop = std::min(j_end, jb + block);
+    std::uint32_t* js = list.j + list.n;
     std::uint32_t found = 0;
     for (std::uint32_t j = jb; j < stop; ++j) {
       double r2 = 0;
@@ -67,21 +121,8 @@ template <class I>
       js[found] = j;
       found += keep;  // the next candidate overwrites this one unless it is kept
     }
-    if (found > 0 && !begun) {
-      acc = it.begin(i);
-      begun = true;
-    }
-    for (std::uint32_t f = 0; f < found; ++f) {
-      const std::uint32_t j = js[f];
-      std::array<double, D> dx;
-      double r2 = 0;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = xi[d] - it.x[d][j];
-        r2 += dx[d] * dx[d];
-      }
-      const double Hj2 = I::j_support ? g2 * it.h[j] * it.h[j] : 0.0;
-      it.pair(acc, i, j, dx, r2, Hi2, Hj2, active_i, it.active(j));
-    }
+    std::fill(list.i + list.n, list.i + list.n + found, i);
+    list.n += found;
   }
 }
 
@@ -109,12 +150,10 @@ template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t
   return xi;
 }
 
-// pair_loop visits (i in ci, j in cj) with x_j + shift. With same_cell (ci == cj, zero shift) each
-// pair is visited once when symmetric and i never meets itself. With far, the bounds of cj,
-// particles i out of reach of all of cj are skipped.
+// The rows of pair_loop, listed (and run whenever the list fills).
 template <class I>
-void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
-               const Bounds<I::dim>* far = nullptr) {
+void pair_rows(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
+               const Bounds<I::dim>* far, PairList& list) {
   for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
     const std::array<double, I::dim> xi = shifted(it, i, shift);
     const double Hi2 = I::support2 * it.h[i] * it.h[i];
@@ -122,12 +161,20 @@ void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>
     const bool active_i = it.active(i);
     if (!I::symmetric && !active_i) continue;
     if (!active_i && far && out_of_active_reach<I>(xi, Hi2, *far)) continue;
-    typename I::Acc acc{};  // (loaded when the row finds a pair)
-    bool begun = false;
-    pair_row(it, i, xi, Hi2, active_i, acc, begun, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end,
-             same_cell);
-    if (begun && active_i) it.end(i, acc);
+    pair_row(it, i, xi, Hi2, active_i, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell, list,
+             shift);
   }
+}
+
+// pair_loop visits (i in ci, j in cj) with x_j + shift. With same_cell (ci == cj, zero shift) each
+// pair is visited once when symmetric and i never meets itself. With far, the bounds of cj,
+// particles i out of reach of all of cj are skipped.
+template <class I>
+void pair_loop(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
+               const Bounds<I::dim>* far = nullptr) {
+  PairList list;
+  pair_rows(it, ci, cj, shift, same_cell, far, list);
+  run_pairs(it, list, shift);
 }
 
 // A neighbouring cell seen from a particle: its tree's root and the shift of its periodic image.
@@ -145,31 +192,33 @@ template <int D> void stencil_cells(const CellGrid<D>& grid, int c, std::vector<
 
 // Particle i at xi against the leaves of node k within its reach, in tree order.
 template <class I>
-void gather_node(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi, double Hi2, typename I::Acc& acc,
-                 const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds, std::uint32_t k, bool same_cell) {
+void gather_node(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi, double Hi2, PairList& list,
+                 const std::array<double, I::dim>& shift, const CellGrid<I::dim>& grid,
+                 const std::vector<Bounds<I::dim>>& bounds, std::uint32_t k, bool same_cell) {
   if (out_of_reach<I>(xi, Hi2, &bounds[k])) return;
   const TreeNode& t = grid.node(k);
   if (t.leaf()) {
-    bool begun = true;  // (the gather loads i's sums once for all leaves)
-    pair_row(it, i, xi, Hi2, true, acc, begun, t.begin, t.end, same_cell);
+    pair_row(it, i, xi, Hi2, true, t.begin, t.end, same_cell, list, shift);
     return;
   }
   for (std::uint32_t ch = t.first_child; ch < t.first_child + t.children; ++ch)
-    gather_node(it, i, xi, Hi2, acc, grid, bounds, ch, same_cell);
+    gather_node(it, i, xi, Hi2, list, shift, grid, bounds, ch, same_cell);
 }
 
 // One active particle against its stencil's cells with a one-sided interaction (the ghost's
 // gather): the same pairs, in the same order, as pair_loop over each leaf in reach in turn.
+// (i's sums are stored and loaded again between cells: the same values.)
 template <class I>
 void gather_loop(const I& it, std::uint32_t i, const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds,
                  const std::vector<NeighbourCell<I::dim>>& cells) {
   static_assert(!I::symmetric, "a gather updates one particle");
   const double Hi2 = I::support2 * it.h[i] * it.h[i];
-  auto acc = it.begin(i);
-  for (const NeighbourCell<I::dim>& nb : cells)
-    gather_node(it, i, shifted(it, i, nb.shift), Hi2, acc, grid, bounds, nb.root,
+  PairList list;
+  for (const NeighbourCell<I::dim>& nb : cells) {
+    gather_node(it, i, shifted(it, i, nb.shift), Hi2, list, nb.shift, grid, bounds, nb.root,
                 nb.shift == std::array<double, I::dim>{});
-  it.end(i, acc);
+    run_pairs(it, list, nb.shift);
+  }
 }
 
 // The leaf pairs of two cells' trees within reach, as a task body runs them (SWIFT's recursion
@@ -233,18 +282,25 @@ template <int D, class F> class LeafPairs {
   F& f_;
 };
 
-// Every cell pair of a pair task through a symmetric interaction.
+// Every cell pair of a pair task through a symmetric interaction: pair_loop over each leaf pair in
+// turn, with one list for consecutive leaf pairs of one periodic shift (fuller SIMD lanes).
 template <class I>
 void pair_task_loop(const I& it, const CellGrid<I::dim>& grid, const std::vector<Bounds<I::dim>>& bounds,
                     const PairTask<I::dim>& task, bool bins) {
   constexpr int D = I::dim;
   static_assert(I::symmetric, "a pair task updates both cells of each pair once");
+  PairList list;
+  std::array<double, D> list_shift{};
   for (const CellPair<D>& cp : task.pairs) {
     auto f = [&](Range ra, Range rb, bool same, const Bounds<D>* far) {
-      pair_loop(it, ra, rb, same ? std::array<double, D>{} : cp.shift, same, far);
+      const std::array<double, D> shift = same ? std::array<double, D>{} : cp.shift;
+      if (shift != list_shift) run_pairs(it, list, list_shift);
+      list_shift = shift;
+      pair_rows(it, ra, rb, shift, same, far, list);
     };
     LeafPairs<D, decltype(f)>(grid, bounds, bins, f).run(cp);
   }
+  run_pairs(it, list, list_shift);
 }
 
 }  // namespace sphtask::tasks

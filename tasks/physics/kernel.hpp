@@ -26,14 +26,11 @@ template <int D> struct CubicSpline {
   static constexpr double gamma = D == 1 ? 1.732051 : D == 2 ? 1.778002 : 1.825742;
   static constexpr double sigma = D == 1 ? 4.0 / 3.0 : D == 2 ? 40.0 / (7.0 * pi) : 8.0 / pi;
   static constexpr void shape(double q, double& f, double& df) {
-    if (q < 0.5) {
-      f = 1.0 + q * q * (6.0 * q - 6.0);
-      df = q * (18.0 * q - 12.0);
-    } else {
-      const double s = 1.0 - q;
-      f = 2.0 * s * s * s;
-      df = -6.0 * s * s;
-    }
+    // (both pieces, then a choice: no branch, so a loop over pairs runs in SIMD lanes)
+    const bool inner = q < 0.5;
+    const double s = 1.0 - q;
+    f = inner ? 1.0 + q * q * (6.0 * q - 6.0) : 2.0 * s * s * s;
+    df = inner ? q * (18.0 * q - 12.0) : -6.0 * s * s;
   }
 };
 
@@ -104,10 +101,10 @@ template <class K> constexpr KernelValue kernel(double u) {
   constexpr double g_inv = 1.0 / K::gamma;
   constexpr double norm = kernel_norm<K>;
   const double q = u * g_inv;
-  if (q >= 1.0) return {0.0, 0.0};
   double f = 0, df = 0;
   K::shape(q, f, df);
-  return {norm * f, norm * g_inv * df};
+  const bool outside = q >= 1.0;  // (a choice, not a branch: see CubicSpline::shape)
+  return {outside ? 0.0 : norm * f, outside ? 0.0 : norm * g_inv * df};
 }
 
 }  // namespace sphtask::physics
