@@ -104,8 +104,8 @@ template <class I>
   for (std::uint32_t jb = j0; jb < j_end; jb += block) {
     if (list.n + block > pair_batch) run_pairs(it, list, shift);
     const std::uint32_t stop = std::min(j_end, jb + block);
-    std::uint32_t* js = list.j + list.n;
-    std::uint32_t found = 0;
+    // The tests in SIMD lanes, then the kept candidates packed.
+    std::uint8_t keep[block];
     for (std::uint32_t j = jb; j < stop; ++j) {
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
@@ -113,13 +113,18 @@ template <class I>
         r2 += dx * dx;
       }
       // (A one-sided gather never reads j's h: a neighbouring ghost may be writing it.)
-      bool keep = r2 < Hi2;
-      if constexpr (I::j_support) keep |= r2 < g2 * it.h[j] * it.h[j];
+      bool k = r2 < Hi2;
+      if constexpr (I::j_support) k |= r2 < g2 * it.h[j] * it.h[j];
       // (a symmetric row starts after i; an active row meets every j, so the test needs no flag)
-      if constexpr (!I::symmetric) keep &= !(same_cell && j == i);
-      keep &= active_i || it.active(j);
+      if constexpr (!I::symmetric) k &= !(same_cell && j == i);
+      k &= active_i || it.active(j);
+      keep[j - jb] = k;
+    }
+    std::uint32_t* js = list.j + list.n;
+    std::uint32_t found = 0;
+    for (std::uint32_t j = jb; j < stop; ++j) {
       js[found] = j;
-      found += keep;  // the next candidate overwrites this one unless it is kept
+      found += keep[j - jb];  // the next candidate overwrites this one unless it is kept
     }
     std::fill(list.i + list.n, list.i + list.n + found, i);
     list.n += found;
