@@ -134,10 +134,9 @@ template <class I>
 // Whether particle i at xi can reach anything in the box far (with its own support or, if the
 // interaction counts them, the box's supports).
 template <class I> [[gnu::always_inline]] inline bool out_of_reach(const std::array<double, I::dim>& xi, double Hi2,
-                                                                   const Bounds<I::dim>* far) {
-  if (!far) return false;
-  const double s = far->support;  // squared in double: the float's square could round below it
-  return gap2<I::dim>(xi, *far) >= std::max(Hi2, I::j_support ? s * s : 0.0);
+                                                                   const Bounds<I::dim>& far) {
+  const double s = far.support;  // squared in double: the float's square could round below it
+  return gap2<I::dim>(xi, far) >= std::max(Hi2, I::j_support ? s * s : 0.0);
 }
 
 // The same for an inactive particle, which meets only far's active particles (time bins).
@@ -159,15 +158,27 @@ template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t
 template <class I>
 void pair_rows(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
                const Bounds<I::dim>* far, PairList& list) {
-  for (std::uint32_t i = ci.begin; i < ci.end; ++i) {
-    const std::array<double, I::dim> xi = shifted(it, i, shift);
-    const double Hi2 = I::support2 * it.h[i] * it.h[i];
-    if (out_of_reach<I>(xi, Hi2, far)) continue;
-    const bool active_i = it.active(i);
-    if (!I::symmetric && !active_i) continue;
-    if (!active_i && far && out_of_active_reach<I>(xi, Hi2, *far)) continue;
-    pair_row(it, i, xi, Hi2, active_i, (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell, list,
-             shift);
+  constexpr std::uint32_t block = 64;
+  for (std::uint32_t ib = ci.begin; ib < ci.end; ib += block) {
+    const std::uint32_t stop = std::min(ci.end, ib + block);
+    // Which rows can meet cj at all, in SIMD lanes (on Sedov a row in two misses the other leaf).
+    std::uint8_t needed[block];
+    for (std::uint32_t i = ib; i < stop; ++i) needed[i - ib] = I::symmetric || it.active(i);
+    if (far)
+      for (std::uint32_t i = ib; i < stop; ++i) {
+        const std::array<double, I::dim> xi = shifted(it, i, shift);
+        const double Hi2 = I::support2 * it.h[i] * it.h[i];
+        const bool reach = !out_of_reach<I>(xi, Hi2, *far);
+        const bool active_reach = !out_of_active_reach<I>(xi, Hi2, *far);
+        needed[i - ib] &= reach & (it.active(i) | active_reach);
+      }
+    for (std::uint32_t i = ib; i < stop; ++i) {
+      if (!needed[i - ib]) continue;
+      const std::array<double, I::dim> xi = shifted(it, i, shift);
+      const double Hi2 = I::support2 * it.h[i] * it.h[i];
+      pair_row(it, i, xi, Hi2, it.active(i), (same_cell && I::symmetric) ? i + 1 : cj.begin, cj.end, same_cell,
+               list, shift);
+    }
   }
 }
 
@@ -200,7 +211,7 @@ template <class I>
 void gather_node(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi, double Hi2, PairList& list,
                  const std::array<double, I::dim>& shift, const CellGrid<I::dim>& grid,
                  const std::vector<Bounds<I::dim>>& bounds, std::uint32_t k, bool same_cell) {
-  if (out_of_reach<I>(xi, Hi2, &bounds[k])) return;
+  if (out_of_reach<I>(xi, Hi2, bounds[k])) return;
   const TreeNode& t = grid.node(k);
   if (t.leaf()) {
     pair_row(it, i, xi, Hi2, true, t.begin, t.end, same_cell, list, shift);
