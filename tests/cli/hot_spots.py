@@ -9,8 +9,8 @@ Asserts, on the built-in Sod tube at 1 thread:
     Linux offers, CONFIG_HZ_100: the timer fires at the tick at least), and no more than it gives
     at the 1000 Hz asked for, with a tick's slack;
   - each table's shares are at most 100% in all, and the function table's rows match their counts;
-  - the neighbour loops (pair_loop, run_pairs, LeafPairs, gather) hold the largest share of the function
-    table and over a third of all samples: SPH's density and force sums are most of a step (the
+  - the neighbour loops (pair_loop, pair_rows, run_pairs, LeafPairs, gather) hold the largest share
+    of the function table and over a third of all samples: SPH's density and force sums are most of a step (the
     timeline of this tube gives the density and force nodes over 70% of the busy time);
   - errors: no command, a missing sampler, a command that cannot start (exit 1, one
     "hot_spots: error:" line); a failing command's status is passed on (sphtask's exit 2).
@@ -85,7 +85,8 @@ def main():
             if abs(share - 100.0 * count / n) > 0.006:
                 fail(f"row {name}: {share}% is not {count} of {n}")
         loops = [(share, name) for share, _, name in functions
-                 if name.startswith(("pair_loop<", "run_pairs<", "LeafPairs<", "gather_loop<", "gather_node<"))]
+                 if name.startswith(("pair_loop<", "pair_rows<", "run_pairs<", "LeafPairs<", "gather_loop<",
+                                     "gather_node<"))]
         print("neighbour loops: " + ", ".join(f"{name} {share:.1f}%" for share, name in loops))
         if not loops or functions[0][2] != loops[0][1]:
             fail(f"the largest entry is {functions[0][2]}, not a neighbour loop")
