@@ -10,8 +10,8 @@ Asserts, on the built-in Sod tube at 1 thread:
     at the 1000 Hz asked for, with a tick's slack;
   - each table's shares are at most 100% in all, and the function table's rows match their counts;
   - the neighbour loops (pair_loop, pair_rows, run_pairs, LeafPairs, gather) hold the largest share
-    of the function table and over a third of all samples: SPH's density and force sums are most of a step (the
-    timeline of this tube gives the density and force nodes over 70% of the busy time);
+    of the function table and over a third of all samples: SPH's density and force sums are most of
+    a step (the timeline of this tube gives the density and force nodes over 70% of the busy time);
   - errors: no command, a missing sampler, a command that cannot start (exit 1, one
     "hot_spots: error:" line); a failing command's status is passed on (sphtask's exit 2).
 Skipped (exit 77) in sanitizer builds, which build no sampler: their runtime must load first.
