@@ -48,13 +48,21 @@ struct PairList {
   std::uint32_t i[pair_batch], j[pair_batch];
 };
 
+// Particle i's position seen from the image of the other cell (x_i - shift).
+template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t i, const std::array<double, I::dim>& shift) {
+  std::array<double, I::dim> xi;
+  for (int d = 0; d < I::dim; ++d) xi[d] = it.x[d][i] - shift[d];
+  return xi;
+}
+
+// dx and r2 of pair (i, j), rounded as the candidate test rounds them.
 template <class I>
 std::array<double, I::dim> separation(const I& it, std::uint32_t i, std::uint32_t j,
                                       const std::array<double, I::dim>& shift, double& r2) {
-  std::array<double, I::dim> dx;
+  std::array<double, I::dim> dx = shifted(it, i, shift);
   r2 = 0;
   for (int d = 0; d < I::dim; ++d) {
-    dx[d] = (it.x[d][i] - shift[d]) - it.x[d][j];
+    dx[d] -= it.x[d][j];
     r2 += dx[d] * dx[d];
   }
   return dx;
@@ -90,9 +98,9 @@ template <class I> void run_pairs(const I& it, PairList& list, const std::array<
 // Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, j_end): the inner
 // loop of every neighbour loop. Candidates are tested a block at a time without a branch (in a
 // run about three in four are out of reach, an unpredictable branch each) and those in reach are
-// listed; a full list is run first. (A row without pairs then leaves i's sums as they were: a
-// quarter of all rows on Sedov 3D and the 10^5 clump, 5% on the box; 10-21 candidates a row,
-// 22-24% of them in reach.)
+// listed; a full list is run first. (A row without pairs never loads i's sums: a quarter of all
+// rows on Sedov 3D and the 10^5 clump, 5% on the box; 10-21 candidates a row, 22-24% of them in
+// reach.)
 template <class I>
 [[gnu::always_inline]] inline void pair_row(const I& it, std::uint32_t i, const std::array<double, I::dim>& xi,
                                             double Hi2, bool active_i, std::uint32_t j0, std::uint32_t j_end,
@@ -146,12 +154,6 @@ template <class I>
   const double s = far.active_support;
   const double s2 = I::j_support ? s * s : 0.0;
   return gap2<I::dim>(xi, far.active_lo, far.active_hi) >= std::max(Hi2, s2);
-}
-
-template <class I> std::array<double, I::dim> shifted(const I& it, std::uint32_t i, const std::array<double, I::dim>& shift) {
-  std::array<double, I::dim> xi;
-  for (int d = 0; d < I::dim; ++d) xi[d] = it.x[d][i] - shift[d];
-  return xi;
 }
 
 // The rows of pair_loop, listed (and run whenever the list fills).
