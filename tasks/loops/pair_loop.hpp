@@ -16,8 +16,10 @@
 
 namespace sphtask::tasks {
 
-// The pairs whose terms are evaluated together (a structure of arrays in each interaction).
+// The pairs whose terms are evaluated together (a structure of arrays in each interaction), and
+// the candidates (or rows) whose reach is tested together.
 inline constexpr std::uint32_t pair_batch = 256;
+inline constexpr std::uint32_t test_block = 64;
 
 struct Range {
   std::uint32_t begin, end;
@@ -78,6 +80,8 @@ template <class I> void run_pairs(const I& it, PairList& list, const std::array<
     const auto dx = separation(it, list.i[f], list.j[f], shift, r2);
     it.term(terms, f, list.i[f], list.j[f], dx, r2);
   }
+  // (dx and r2 are computed again rather than kept: storing them per pair cost more than the
+  // arithmetic when the candidate test kept them, 8% on the 10^5 clump.)
   for (std::uint32_t f = 0; f < n;) {
     const std::uint32_t i = list.i[f];
     const bool active_i = it.active(i);
@@ -107,7 +111,7 @@ template <class I>
                                             bool same_cell, PairList& list, const std::array<double, I::dim>& shift) {
   constexpr int D = I::dim;
   constexpr double g2 = I::support2;
-  constexpr std::uint32_t block = 64;
+  constexpr std::uint32_t block = test_block;
   static_assert(block <= pair_batch);
   for (std::uint32_t jb = j0; jb < j_end; jb += block) {
     if (list.n + block > pair_batch) run_pairs(it, list, shift);
@@ -160,10 +164,10 @@ template <class I>
 template <class I>
 void pair_rows(const I& it, Range ci, Range cj, const std::array<double, I::dim>& shift, bool same_cell,
                const Bounds<I::dim>* far, PairList& list) {
-  constexpr std::uint32_t block = 64;
+  constexpr std::uint32_t block = test_block;
   for (std::uint32_t ib = ci.begin; ib < ci.end; ib += block) {
     const std::uint32_t stop = std::min(ci.end, ib + block);
-    // Which rows can meet cj at all, in SIMD lanes (on Sedov a row in two misses the other leaf).
+    // Which rows can meet cj at all, tested in SIMD lanes before any row runs.
     std::uint8_t needed[block];
     for (std::uint32_t i = ib; i < stop; ++i) needed[i - ib] = I::symmetric || it.active(i);
     if (far)
