@@ -37,7 +37,7 @@ void split_node(std::size_t k, int depth, std::uint64_t* path, std::uint32_t* or
   nodes[k].first_child = first;
   nodes[k].children = static_cast<std::uint32_t>(nodes.size()) - first;
   for (std::size_t c = first; c < nodes.size() && c < first + nodes[k].children; ++c)
-    if (nodes[c].size() > leaf_particles && depth + 1 < max_tree_depth<D>)
+    if (nodes[c].size() > leaf_particles<D> && depth + 1 < max_tree_depth<D>)
       split_node<D>(c, depth + 1, path, order, nodes, path_tmp, order_tmp);
 }
 
@@ -49,7 +49,7 @@ void build_cell_tree(std::uint32_t begin, std::uint32_t end, std::uint64_t* path
                      std::vector<std::uint32_t>& order_tmp) {
   const std::size_t root = nodes.size();
   nodes.push_back({begin, end, 0, 0});
-  if (end - begin > leaf_particles) split_node<D>(root, 0, path, order, nodes, path_tmp, order_tmp);
+  if (end - begin > leaf_particles<D>) split_node<D>(root, 0, path, order, nodes, path_tmp, order_tmp);
 }
 
 template void build_cell_tree<1>(std::uint32_t, std::uint32_t, std::uint64_t*, std::uint32_t*, std::vector<TreeNode>&,

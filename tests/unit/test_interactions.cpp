@@ -187,7 +187,7 @@ template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
   grid.sort(base);
   std::uint32_t most = 0;
   for (int c = 0; c < grid.num_cells(); ++c) most = std::max(most, grid.cell_end(c) - grid.cell_begin(c));
-  CHECK(most > (1u << D) * tasks::leaf_particles);  // a tree deeper than the one split every cell gets
+  CHECK(most > (1u << D) * tasks::leaf_particles<D>);  // a tree deeper than the one split every cell gets
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::size_t active = 0;
