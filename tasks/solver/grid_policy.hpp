@@ -41,6 +41,16 @@ template <class S> bool fits(const SolverState<S>& st, double support, double mo
   return 1.1 * support + 2 * moved <= st.grid->min_cell_width();
 }
 
+// Whether a re-sort into these cells would give back at least half the room for drift that new
+// cells would: otherwise the cells are rebuilt wider at once. Where the largest support grows (the
+// rarefied centre of a blast), each re-sort buys fewer steps than the last, down to one step a
+// re-sort: Sedov 3D 64^3 re-sorted 125 times without this rule and 67 times with it (3% less
+// time in steps). (With leaves of 32 the wider cells it picks made the 48^3 box 25% slower;
+// with today's leaves of 128 they make it 5% faster.)
+template <class S> bool sort_would_last(const SolverState<S>& st, double support, double moved) {
+  return 0.5 * (1.1 + st.prm.cell_margin) * support + 2 * moved <= st.grid->min_cell_width();
+}
+
 // Whether cells of half the width (or less) would do: then the grid is rebuilt finer.
 template <class S> bool cells_could_halve(const SolverState<S>& st, double support, double moved) {
   const double w = st.prm.cell_margin * support + 2 * moved;

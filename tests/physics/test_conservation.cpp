@@ -35,9 +35,10 @@ void momentum_of_a_random_box(const std::string& scheme) {
   MESSAGE("largest |P(t) - P(0)| / sum m|v| = ", worst, " over 50 steps to t = ", e.time());
   CHECK(worst < 1e-12);
   CHECK(e.totals().thermal > before.thermal);  // the random flow shocks and heats: forces were not zero
-  // Particles were re-sorted into cells on the way, with the graph built once for the grid.
-  CHECK(resorts > 0);
-  CHECK(e.graph_stats().builds == 1);
+  // Particles were re-sorted into cells on the way, at least once into the same cells (a re-sort
+  // keeps the graph; each grid after the first is one re-sort that built a new one).
+  MESSAGE(resorts, " re-sorts, ", e.graph_stats().builds, " graphs built");
+  CHECK(resorts > e.graph_stats().builds - 1);
 }
 
 void energy_of_a_smooth_flow(const std::string& scheme) {
