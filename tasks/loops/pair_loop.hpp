@@ -17,9 +17,10 @@
 namespace sphtask::tasks {
 
 // The pairs whose terms are evaluated together (a structure of arrays in each interaction), and
-// the candidates (or rows) whose reach is tested together.
+// the candidates (or rows) whose reach is tested together: a whole 3D leaf's (cells/cell_tree.hpp)
+// in one block, which made the 10^5 clump 7% faster than blocks of 64 (the box and Sedov 0-1%).
 inline constexpr std::uint32_t pair_batch = 256;
-inline constexpr std::uint32_t test_block = 64;
+inline constexpr std::uint32_t test_block = 128;
 
 struct Range {
   std::uint32_t begin, end;
