@@ -26,8 +26,9 @@ struct TreeNode {
 // pruning tests of a finer split would. Since candidate tests and pair terms run in SIMD lanes, a
 // 3D leaf pair is cheap against the node-pair and row tests that find it: leaves of up to 128
 // made Sedov 3D 64^3 1.19x and the clumps 1.15-1.3x faster than leaves of 32 (the 48^3 box, whose
-// cells hold ~23 particles, 1.01x); 64 was 1-7% slower than 128. In 2D, 64 made the 128^2 Sedov
-// blast 3% faster than 32 and 128 5% slower; 1D cells hold a few particles and seldom split.
+// cells hold ~23 particles, 1.01x); 64 was 1-7% slower than 128, 256 made the 10^3 clump 1.3x
+// slower. In 2D, 64 made the 128^2 Sedov blast 3% faster than 32 and 128 5% slower; 1D cells hold
+// a few particles and seldom split.
 template <int D> inline constexpr std::uint32_t leaf_particles = D == 3 ? 128 : (D == 2 ? 64 : 32);
 
 // Levels of the tree below a cell: enough for a density contrast of 10^15 in 3D; only particles
