@@ -11,6 +11,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
+
 #include "tasks/cells/cell_bounds.hpp"
 #include "tasks/cells/cell_grid.hpp"
 
@@ -100,6 +104,29 @@ template <class I> void run_pairs(const I& it, PairList& list, const std::array<
   list.n = 0;
 }
 
+// Writes j0 + k for each k < n with keep[k] set to out, in order, and returns how many; out[0, n)
+// may all be written. With AVX-512 sixteen flags at a time are compressed into their indices (the
+// scalar pack alone made the 10^5 clump 9% and the box 4% slower); the scalar loop is the portable
+// path and takes the remainder.
+inline std::uint32_t pack_kept(const std::uint8_t* keep, std::uint32_t n, std::uint32_t j0, std::uint32_t* out) {
+  std::uint32_t found = 0, k = 0;
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (; k + 16 <= n; k += 16) {
+    const __m128i flags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(keep + k));
+    const __mmask16 kept = _mm_test_epi8_mask(flags, flags);
+    const __m512i j = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j0 + k)), lanes);
+    _mm512_storeu_si512(out + found, _mm512_maskz_compress_epi32(kept, j));  // found <= k: inside out[0, n)
+    found += static_cast<std::uint32_t>(__builtin_popcount(kept));
+  }
+#endif
+  for (; k < n; ++k) {
+    out[found] = j0 + k;
+    found += keep[k];  // the next candidate overwrites this one unless it is kept
+  }
+  return found;
+}
+
 // Particle i (at xi = x_i - shift, with support^2 Hi2) against particles [j0, j_end): the inner
 // loop of every neighbour loop. Candidates are tested a block at a time without a branch (in a
 // run about three in four are out of reach, an unpredictable branch each) and those in reach are
@@ -133,12 +160,7 @@ template <class I>
       k &= active_i || it.active(j);
       keep[j - jb] = k;
     }
-    std::uint32_t* js = list.j + list.n;
-    std::uint32_t found = 0;
-    for (std::uint32_t j = jb; j < stop; ++j) {
-      js[found] = j;
-      found += keep[j - jb];  // the next candidate overwrites this one unless it is kept
-    }
+    const std::uint32_t found = pack_kept(keep, stop - jb, jb, list.j + list.n);
     std::fill(list.i + list.n, list.i + list.n + found, i);
     list.n += found;
   }

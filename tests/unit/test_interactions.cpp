@@ -296,3 +296,23 @@ TEST_CASE("the pair list covers every neighbouring cell pair once and tasks touc
     for (int b : t.touched) ++touched[b];
   CHECK(*std::max_element(touched.begin(), touched.end()) <= 8);
 }
+
+// The candidate pack (SIMD compress with AVX-512, a scalar loop otherwise) against a plain filter,
+// for every count a test block can hold: full chunks of 16 and every remainder.
+TEST_CASE("the pack of kept candidates lists exactly the kept ones, in order") {
+  constexpr std::uint32_t block = tasks::test_block;
+  std::mt19937 rng(5);
+  for (std::uint32_t n = 0; n <= block; ++n)
+    for (unsigned every : {1u, 2u, 3u, 17u}) {
+      std::uint8_t keep[block];
+      std::vector<std::uint32_t> want;
+      for (std::uint32_t k = 0; k < n; ++k) {
+        keep[k] = rng() % every == 0;
+        if (keep[k]) want.push_back(1000 + k);
+      }
+      std::uint32_t out[block];
+      const std::uint32_t found = tasks::pack_kept(keep, n, 1000, out);
+      REQUIRE(found == want.size());
+      CHECK(std::equal(want.begin(), want.end(), out));
+    }
+}
