@@ -37,8 +37,9 @@ template <class S> Motion motion(const SolverState<S>& st, double dt) {
 }
 
 // Room for h to grow 10% in the ghost before the cells would be too small.
+inline constexpr double h_growth_room = 1.1;
 template <class S> bool fits(const SolverState<S>& st, double support, double moved) {
-  return 1.1 * support + 2 * moved <= st.grid->min_cell_width();
+  return h_growth_room * support + 2 * moved <= st.grid->min_cell_width();
 }
 
 // Whether a re-sort into these cells would give back at least half the room for drift that new
@@ -48,7 +49,7 @@ template <class S> bool fits(const SolverState<S>& st, double support, double mo
 // time in steps). (With leaves of 32 the wider cells it picks made the 48^3 box 25% slower;
 // with today's leaves of 128 they make it 5% faster.)
 template <class S> bool sort_would_last(const SolverState<S>& st, double support, double moved) {
-  return 0.5 * (1.1 + st.prm.cell_margin) * support + 2 * moved <= st.grid->min_cell_width();
+  return 0.5 * (h_growth_room + st.prm.cell_margin) * support + 2 * moved <= st.grid->min_cell_width();
 }
 
 // Whether cells of half the width (or less) would do: then the grid is rebuilt finer.

@@ -97,8 +97,8 @@ template <class S> class Solver final : public HydroSolver {
                     [&](std::size_t b) { predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit); });
       const double width = std::min(st_.prm.cell_margin * m.support + 2 * m.this_drift, widest_cells(st_));
       const bool same_cells = st_.prm.periodic && width == st_.grid->requested_width();  // already spanning the box
-      if (!same_cells &&
-          (!sort_would_last(st_, m.support, m.this_drift) || cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_)))
+      if (!same_cells && (!sort_would_last(st_, m.support, m.this_drift) ||
+                          cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_)))
         regrid(width);
       else
         sort_particles(st_);
