@@ -161,7 +161,11 @@ template <class I>
       keep[j - jb] = k;
     }
     const std::uint32_t found = pack_kept(keep, stop - jb, jb, list.j + list.n);
-    std::fill(list.i + list.n, list.i + list.n + found, i);
+    // i written eight at a time, past found up to a multiple of eight: one vector store each
+    // (block divides by eight, and the list has room for a whole block).
+    static_assert(block % 8 == 0);
+    for (std::uint32_t k = 0; k < found; k += 8)
+      for (std::uint32_t l = 0; l < 8; ++l) list.i[list.n + k + l] = i;
     list.n += found;
   }
 }
