@@ -1,6 +1,6 @@
 #pragma once
 // A loop over [0, n) spread over the current arena's threads, for the host-side work between two
-// fires (the re-sort, derived fields). Its iterations must be independent, each writing only its
+// fires (the re-sort, derived fields; parallel_pieces below for work inside a node). Its iterations must be independent, each writing only its
 // own data, so the result is the same for any thread count. Iterations must not allocate: a
 // worker's allocations grow its own malloc arena, which keeps the memory (Sedov 3D 64^3 peaked at
 // 570 instead of 486 bytes per particle when the re-sort's workers allocated their scratch
@@ -13,6 +13,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include "tasks/graph/tsan_annotations.hpp"
 
@@ -29,6 +30,12 @@ template <class F> void parallel_loop(std::size_t n, std::size_t grain, const F&
     happens_before(&after);
   }, tbb::simple_partitioner{});
   happens_after(&after);
+}
+
+// The same from inside a node's body (its pieces, one an iteration), isolated: a thread waiting
+// for the pieces runs only pieces, not another node that would hold this one up.
+template <class F> void parallel_pieces(std::size_t n, const F& f) {
+  tbb::this_task_arena::isolate([&] { parallel_loop(n, 1, f); });
 }
 
 }  // namespace sphtask::tasks

@@ -23,8 +23,9 @@
 // its loops, as data: between the drift and the closing kick the step runs S::loops in order,
 // each the solver's density sums (density_loop), its h iteration (ghost_loop), or the scheme's
 // own pair or per-block phase, run by
-//   run_pairs(k, grid, bounds, task, limiter)   one pair task of loop k (with time bins: one shared
-//                                                step makes every particle active)
+//   run_pairs(k, grid, bounds, task, limiter, fan)   one pair task of loop k (with time bins: one
+//                                                shared step makes every particle active; fan may
+//                                                share a deep self's rounds, loops/pair_loop.hpp)
 //   run_block(k, range)                              one block of loop k (only if it has one)
 // what the engine and the snapshots see:
 //   derived_fields, derive(name, first, count, out)   fields computed from the stored ones (u, P)

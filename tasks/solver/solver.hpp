@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "tasks/graph/parallel_loop.hpp"
 #include "tasks/graph/task_graph.hpp"
 #include "tasks/loops/density_interaction.hpp"
 #include "tasks/physics/integer_time.hpp"
@@ -23,6 +24,12 @@
 #include "tasks/solver/solver_state.hpp"
 
 namespace sphtask::tasks {
+
+// The Fanout of the pair tasks: a deep self's rounds on the arena's threads (loops/pair_loop.hpp).
+inline void share_pieces(std::size_t n, Piece body) {
+  if (n == 1) body(0);
+  else if (n > 1) parallel_pieces(n, [body](std::size_t k) { body(k); });
+}
 
 template <class S> class Solver final : public HydroSolver {
   using K = typename S::Kernel;
@@ -188,7 +195,7 @@ template <class S> class Solver final : public HydroSolver {
       else if (loop.shape == pairs)
         body = [this, k](int t) {
           if (task_active(t))
-            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.limiter());
+            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.limiter(), share_pieces);
         };
       else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
         body = [this, k](int b) {
@@ -215,7 +222,7 @@ template <class S> class Solver final : public HydroSolver {
     // With one shared step every particle is active: the loops with time bins serve both (one
     // instantiation less of every loop, which halves their compile time).
     auto run = [&]<bool Curl>() {
-      pair_task_loop(DensityInteraction<K, true, Curl, true>(st_.p), *st_.grid, st_.bounds, task, true);
+      pair_task_loop(DensityInteraction<K, true, Curl, true>(st_.p), *st_.grid, st_.bounds, task, true, share_pieces);
     };
     st_.scheme.needs_curl() ? run.template operator()<true>() : run.template operator()<false>();
   }

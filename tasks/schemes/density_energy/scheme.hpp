@@ -107,9 +107,10 @@ template <class K> class Scheme {
   // ---- the loops: the density sums, the h iteration, the force ----
   static constexpr std::array<SchemeLoop, 3> loops = {density_loop, ghost_loop, SchemeLoop{"force", PhaseShape::pairs}};
   void run_pairs(int /*loop: the force*/, const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds,
-                 const PairTask<D>& task, const LimiterParams& limiter) const {
+                 const PairTask<D>& task, const LimiterParams& limiter, Fanout fan) const {
     const ForceTerms<K> terms(p_, prm_.viscosity_params);
-    pair_task_loop(ForceInteraction<K, true, true, ForceTerms<K>>(p_, p_.u_dt, limiter, terms), grid, bounds, task, true);
+    pair_task_loop(ForceInteraction<K, true, true, ForceTerms<K>>(p_, p_.u_dt, limiter, terms), grid, bounds, task, true,
+                   fan);
   }
 
   // ---- what the engine and the snapshots see: P and A from the full-step u ----

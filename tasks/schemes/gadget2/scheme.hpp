@@ -146,10 +146,10 @@ template <class K> class Scheme {
   // ---- the loops: the density sums, the h iteration, the force ----
   static constexpr std::array<SchemeLoop, 3> loops = {density_loop, ghost_loop, SchemeLoop{"force", PhaseShape::pairs}};
   void run_pairs(int /*loop: the force*/, const CellGrid<D>& grid, const std::vector<Bounds<D>>& bounds,
-                 const PairTask<D>& task, const LimiterParams& limiter) const {
+                 const PairTask<D>& task, const LimiterParams& limiter, Fanout fan) const {
     auto run = [&]<bool Conduction>() {
       const ForceTerms<K, Conduction> terms(p_, prm_.viscosity_params, prm_.conduction_alpha);
-      pair_task_loop(Force<K, true, Conduction, true>(p_, p_.Adot, limiter, terms), grid, bounds, task, true);
+      pair_task_loop(Force<K, true, Conduction, true>(p_, p_.Adot, limiter, terms), grid, bounds, task, true, fan);
     };
     conduction_ ? run.template operator()<true>() : run.template operator()<false>();
   }
