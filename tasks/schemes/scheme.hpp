@@ -25,7 +25,7 @@
 // own pair or per-block phase, run by
 //   run_pairs(k, grid, bounds, task, limiter, fan)   one pair task of loop k (with time bins: one
 //                                                shared step makes every particle active; fan may
-//                                                share a deep self's rounds, loops/pair_loop.hpp)
+//                                                share a deep self's rounds, loops/pair_task_loop.hpp)
 //   run_block(k, range)                              one block of loop k (only if it has one)
 // what the engine and the snapshots see:
 //   derived_fields, derive(name, first, count, out)   fields computed from the stored ones (u, P)

@@ -14,6 +14,7 @@
 #include "tasks/graph/parallel_loop.hpp"
 #include "tasks/graph/task_graph.hpp"
 #include "tasks/loops/density_interaction.hpp"
+#include "tasks/loops/pair_task_loop.hpp"
 #include "tasks/physics/integer_time.hpp"
 #include "tasks/solver/checkpoint.hpp"
 #include "tasks/solver/diagnostics.hpp"
@@ -25,7 +26,7 @@
 
 namespace sphtask::tasks {
 
-// The Fanout of the pair tasks: a deep self's rounds on the arena's threads (loops/pair_loop.hpp).
+// The Fanout of the pair tasks: a deep self's rounds on the arena's threads (loops/pair_task_loop.hpp).
 inline void share_pieces(std::size_t n, Piece body) {
   if (n == 1) body(0);
   else if (n > 1) parallel_pieces(n, [body](std::size_t k) { body(k); });

@@ -11,7 +11,7 @@
 #include "tasks/cells/cell_grid.hpp"
 #include "tasks/cells/cell_tree.hpp"
 #include "tasks/loops/density_interaction.hpp"
-#include "tasks/loops/pair_loop.hpp"
+#include "tasks/loops/pair_task_loop.hpp"
 #include "tasks/schemes/gadget2/scheme.hpp"
 
 using namespace sphtask;

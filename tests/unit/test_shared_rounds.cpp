@@ -1,4 +1,4 @@
-// A deep self task's rounds (loops/pair_loop.hpp): the tournament meets every pair of children
+// A deep self task's rounds (loops/pair_task_loop.hpp): the tournament meets every pair of children
 // once with no child twice in a round, and the rounds shared over four threads give the sums of
 // the rounds run in turn, bit for bit. (Under TSan, .ci/run: the pieces of one round write
 // disjoint particles.)
@@ -15,7 +15,7 @@
 #include "tasks/cells/cell_grid.hpp"
 #include "tasks/graph/parallel_loop.hpp"
 #include "tasks/loops/density_interaction.hpp"
-#include "tasks/loops/pair_loop.hpp"
+#include "tasks/loops/pair_task_loop.hpp"
 #include "tasks/schemes/gadget2/scheme.hpp"
 
 using namespace sphtask;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tasks/loops/force_interaction.hpp"
-#include "tasks/loops/pair_loop.hpp"
+#include "tasks/loops/pair_task_loop.hpp"
 #include "tasks/physics/eos.hpp"
 #include "tasks/physics/integrator.hpp"
 #include "tasks/physics/timestep.hpp"
