@@ -1,10 +1,10 @@
 #pragma once
 // A loop over [0, n) spread over the current arena's threads, for the host-side work between two
-// fires (the re-sort, derived fields; parallel_pieces below for work inside a node). Its iterations must be independent, each writing only its
-// own data, so the result is the same for any thread count. Iterations must not allocate: a
-// worker's allocations grow its own malloc arena, which keeps the memory (Sedov 3D 64^3 peaked at
-// 570 instead of 486 bytes per particle when the re-sort's workers allocated their scratch
-// columns).
+// fires (the re-sort, derived fields; parallel_pieces below for work inside a node). Its
+// iterations must be independent, each writing only its own data, so the result is the same for
+// any thread count. Iterations must not allocate: a worker's allocations grow its own malloc
+// arena, which keeps the memory (Sedov 3D 64^3 peaked at 570 instead of 486 bytes per particle
+// when the re-sort's workers allocated their scratch columns).
 // Under TSan the loop states the edges oneTBB's uninstrumented scheduler creates
 // (tsan_annotations.hpp): the host's writes before the loop happen before every iteration, and
 // every iteration before the host goes on.
