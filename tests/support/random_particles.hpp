@@ -42,6 +42,27 @@ Store random_particles(std::size_t n, const std::array<double, 3>& box, unsigned
   return p;
 }
 
+// The same in a unit box, with the first `clumped` particles squeezed into a clump a tenth across
+// (at 0.45-0.55) with h a tenth as large: the cells, sized for the largest h, hold trees several
+// levels deep.
+template <int D> Store clumped_particles(std::size_t n, std::size_t clumped, unsigned seed) {
+  Store p = random_particles<D>(n, {1, 1, 1}, seed);
+  for (std::size_t i = 0; i < clumped; ++i) {
+    for (int d = 0; d < D; ++d) p.x[d][i] = 0.45 + 0.1 * p.x[d][i];
+    p.h[i] *= 0.1;
+  }
+  return p;
+}
+
+// What the ghost does between the loops: the force accumulators cleared. The curl and d wcount/dh
+// share their columns with a and v_sig (particles.hpp), so the density sums are read before this.
+inline void clear_force_outputs(Store& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
+    p.Adot[i] = p.v_sig[i] = 0;
+  }
+}
+
 // A cubic (square, linear) lattice of n_side^D particles of mass 1 at cell centres of a box.
 template <int D> Store lattice(int n_side, double box_side, double h_factor = 1.0) {
   Store p;

@@ -16,6 +16,7 @@
 
 using namespace sphtask;
 using tasks::Range;
+using test::clear_force_outputs;
 using test::Store;
 
 namespace {
@@ -30,14 +31,6 @@ tasks::gadget2::Force<K, Symmetric, Conduction, false> force(Store& p, double co
   return {p, p.Adot, tasks::LimiterParams{}, terms};
 }
 
-// What the ghost does between the loops: the force accumulators cleared. The curl and d wcount/dh
-// share their columns with a and v_sig (particles.hpp), so the density sums are read before this.
-void clear_force_outputs(Store& p) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
-    p.Adot[i] = p.v_sig[i] = 0;
-  }
-}
 
 template <int D> void clear_density_sums(Store& p) {
   const tasks::DensityInteraction<physics::CubicSpline<D>, true, true, false> sums(p);
@@ -176,11 +169,7 @@ void grid_equals_brute_force(std::size_t n, std::array<double, 3> box, unsigned 
 template <class K> void bins_equal_all_active(std::size_t n, unsigned seed) {
   constexpr int D = K::dim;
   const std::array<double, 3> box{1, 1, 1};
-  Store base = test::random_particles<D>(n, box, seed);
-  for (std::size_t i = 0; i < n / 2; ++i) {
-    for (int d = 0; d < D; ++d) base.x[d][i] = 0.45 + 0.1 * base.x[d][i];
-    base.h[i] *= 0.1;
-  }
+  Store base = test::clumped_particles<D>(n, n / 2, seed);
   clear_density_sums<D>(base);
   const double h_max = *std::max_element(base.h.begin(), base.h.end());
   tasks::CellGrid<D> grid(tasks::GridRegion{{}, box, true}, physics::kernel_gamma<K> * h_max, n, 64);

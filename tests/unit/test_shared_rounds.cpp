@@ -67,11 +67,7 @@ TEST_CASE("a deep self's rounds shared over four threads give the sums of the ro
   // (sized for the largest h) holds a tree several levels deep.
   const std::size_t n = 8000;
   const std::array<double, 3> box{1, 1, 1};
-  Store base = test::random_particles<D>(n, box, 21);
-  for (std::size_t i = 0; i < 3 * n / 4; ++i) {
-    for (int d = 0; d < D; ++d) base.x[d][i] = 0.45 + 0.1 * base.x[d][i];
-    base.h[i] *= 0.1;
-  }
+  Store base = test::clumped_particles<D>(n, 3 * n / 4, 21);
   const tasks::DensityInteraction<K, true, true, false> clear(base);
   for (std::size_t i = 0; i < n; ++i) clear.clear(i);
   const double h_max = *std::max_element(base.h.begin(), base.h.end());
@@ -89,10 +85,7 @@ TEST_CASE("a deep self's rounds shared over four threads give the sums of the ro
   auto run = [&](Store& p, tasks::Fanout fan) {
     for (const auto& task : grid.pair_tasks())
       tasks::pair_task_loop(tasks::DensityInteraction<K, true, true, false>(p), grid, bounds, task, false, fan);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int d = 0; d < 3; ++d) p.a[d][i] = 0;
-      p.Adot[i] = p.v_sig[i] = 0;
-    }
+    test::clear_force_outputs(p);
     const tasks::gadget2::ForceTerms<K, false> terms(p, physics::ViscosityParams{3.0}, 0.0);
     const tasks::gadget2::Force<K, true, false, false> force{p, p.Adot, tasks::LimiterParams{}, terms};
     for (const auto& task : grid.pair_tasks()) tasks::pair_task_loop(force, grid, bounds, task, false, fan);
