@@ -14,7 +14,7 @@ namespace sphtask::tasks {
 
 struct LimiterParams {
   int max_bin_difference = -1;  // wake neighbours more bins above; < 0: off
-  double courant = 0;           // 2 gamma_K C_CFL: a sleeper's step may not exceed courant h / v_sig
+  double courant = 0;           // gamma_K C_CFL: a sleeper's step may not exceed courant h / v_sig
   double tick = 1;
 };
 
@@ -53,8 +53,11 @@ struct LimiterView {
   }
 
   // A sleeper's step may be at most max_bin_difference bins above an active neighbour's, and no
-  // longer than the Courant step of the pair's signal velocity (a shock arriving from the active
-  // side, which the sleeper's own criterion has not seen yet).
+  // longer than half the Courant step of the pair's signal velocity (a shock arriving from the
+  // active side, which the sleeper's own criterion has not seen yet): half, since a woken step
+  // ends up to one new step after the one in which the flag is raised. On Sedov 3D 64^3 with 2
+  // bins the whole Courant step gave an energy error of 1.71e-3, half of it 3.7e-4 (one shared
+  // step: 3.6e-4).
   [[gnu::always_inline]] void wake_if_due(std::uint32_t s, int bin_s, int bin_awake, double v_sig,
                                           const LimiterParams& lp) const {
     int wanted = bin_awake + lp.max_bin_difference;

@@ -67,8 +67,9 @@ struct CoreFields {
   const Column& wcount_dh() const { return v_sig; }
   // time bins: the tick at which the particle's current step began, the step's length 2^bin
   // ticks, the smallest bin among its neighbours, the smallest bin of an active neighbour that
-  // wants it woken (plus one; 0: none), and whether it is updated in this fire
-  std::vector<std::int64_t> ti_begin;
+  // wants it woken (plus one; 0: none), and whether it is updated in this fire; a step a wake-up
+  // shortened ends at ti_end_woken instead of ti_begin + 2^bin (0: not woken)
+  std::vector<std::int64_t> ti_begin, ti_end_woken;
   std::vector<std::int8_t> bin, min_ngb_bin, wake;
   std::vector<std::uint8_t> active;
 
@@ -90,6 +91,7 @@ struct CoreFields {
   template <class Self, class Fn> static void visit_integers(Self& p, Fn& fn) {
     fn("id", p.id);
     fn("ti_begin", p.ti_begin);
+    fn("ti_end_woken", p.ti_end_woken);
     fn("bin", p.bin);
     fn("min_ngb_bin", p.min_ngb_bin);
     fn("active", p.active);

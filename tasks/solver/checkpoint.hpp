@@ -37,7 +37,6 @@ template <class Fn> void for_each_slot_field(Fn&& fn) {
   fn("min_bin", [](auto& s) -> auto& { return s.min_bin; });
   fn("max_bin", [](auto& s) -> auto& { return s.max_bin; });
   fn("active", [](auto& s) -> auto& { return s.active; });
-  fn("opened", [](auto& s) -> auto& { return s.opened; });
   fn("h_max", [](auto& s) -> auto& { return s.h_max; });
   fn("v_max", [](auto& s) -> auto& { return s.v_max; });
   fn("a_max", [](auto& s) -> auto& { return s.a_max; });
@@ -110,6 +109,9 @@ template <class S> void validate_restored(const SolverState<S>& st) {
     if (!(st.p.m[i] > 0) || !(st.p.h[i] > 0)) fail(fmt::format("particle {} has mass {} and h {}", i, st.p.m[i], st.p.h[i]));
     if (st.p.bin[i] < 0 || st.p.bin[i] > physics::max_bin || st.p.ti_begin[i] < 0)
       fail(fmt::format("particle {} has time bin {} starting at tick {}", i, st.p.bin[i], st.p.ti_begin[i]));
+    if (st.p.ti_end_woken[i] != 0 && st.p.ti_end_woken[i] <= st.p.ti_begin[i])
+      fail(fmt::format("particle {} has a woken step ending at tick {}, not after its start {}", i,
+                       st.p.ti_end_woken[i], st.p.ti_begin[i]));
   }
   std::vector<std::int64_t> ids = st.p.id;
   std::sort(ids.begin(), ids.end());

@@ -17,8 +17,9 @@
 
 namespace sphtask::tasks {
 
-// 3: the limiter's wake flag holds a bin; 4: cell trees; 5: typed arrays (no struct bytes)
-inline constexpr std::uint32_t checkpoint_format = 5;
+// 3: the limiter's wake flag holds a bin; 4: cell trees; 5: typed arrays (no struct bytes);
+// 6: a woken step keeps its start and ends at ti_end_woken (the slots lose "opened")
+inline constexpr std::uint32_t checkpoint_format = 6;
 
 // The element type of T as a checkpoint array stores it (CheckpointArray: numpy's kind and size).
 template <class T> constexpr std::pair<char, std::uint8_t> element_type() {

@@ -57,7 +57,7 @@ struct HydroParams {
   // neighbours within max_bin_difference bins of each other (Saitoh & Makino 2009; < 0: off).
   double time_begin = 0;
   bool global_time_step = false;
-  int max_bin_difference = 2;
+  int max_bin_difference = 3;
   double dt_min = 0, dt_max = std::numeric_limits<double>::infinity();
   int block_particles = 256;         // target particles per block (task granularity)
   double cell_margin = 1.25;         // new cells are this much wider than the largest support

@@ -160,26 +160,23 @@ template <class S> void raise_motion_bounds(const SolverState<S>& st, BlockSlot&
   }
 }
 
-// A sleeping particle an active neighbour woke (SWIFT's timestep_limit_part; Durier & Dalla
-// Vecchia 2012): its step is cut to the step of the bin asked for (loops/limiter.hpp) that holds
-// now. Its opening kick is undone and redone as if it had started that shorter step (the old
-// acceleration up to the new step's middle), so the force at the new end closes a leapfrog step of
-// the new length; a new step that starts now is opened by the next kick1 instead.
-template <class S> void wake_up(SolverState<S>& st, BlockSlot& s, std::uint32_t i) {
+// A sleeping particle an active neighbour woke (Saitoh & Makino 2009; Durier & Dalla Vecchia
+// 2012): its step, begun at tick `begin`, now ends at the first end after now of a step of the bin
+// asked for (loops/limiter.hpp). It stays one leapfrog step, from `begin` to that end: the opening
+// kick becomes half the shorter step, and the force at its end closes it with the other half.
+// (SWIFT instead closes the step now with the old acceleration and opens a new one. Here that
+// made the energy error grow with the number of wake-ups: on Sedov 3D 32^3 with 2 bins and the
+// Courant clause at half the step, 1.2e-2 against 6.9e-4 this way.)
+template <class S> void wake_up(SolverState<S>& st, std::uint32_t i) {
   auto& p = st.p;
   const int new_bin = p.wake[i] - 1;
   p.wake[i] = 0;
   if (new_bin >= p.bin[i]) return;
   const std::int64_t now = st.ctx.ti_end, begin = p.ti_begin[i], len = physics::bin_length(new_bin);
-  const std::int64_t new_begin = begin + (now - begin) / len * len;
-  // ticks of the old acceleration in v: wanted (to the new step's middle, or to now) and given
-  const double wanted = new_begin == now ? static_cast<double>(now - begin)
-                                         : static_cast<double>(new_begin - begin) + 0.5 * static_cast<double>(len);
-  const double given = 0.5 * static_cast<double>(physics::bin_length(p.bin[i]));
-  kick_particle(st, i, 2 * (wanted - given) * st.clock.tick);
-  p.ti_begin[i] = new_begin;
-  p.bin[i] = static_cast<std::int8_t>(new_bin);
-  s.opened += new_begin == now;
+  const std::int64_t old_end = step_end(p, i), new_end = begin + ((now - begin) / len + 1) * len;
+  p.bin[i] = static_cast<std::int8_t>(new_bin);  // what its neighbours' limiter compares with
+  p.ti_end_woken[i] = std::min(old_end, new_end);
+  if (new_end < old_end) kick_particle(st, i, static_cast<double>(new_end - old_end) * st.clock.tick);
 }
 
 // New time steps for the particles just updated, the woken ones' shortened steps; the block's
@@ -210,13 +207,14 @@ template <class S> void timestep(SolverState<S>& st, int b) {
       }
       p.bin[i] = static_cast<std::int8_t>(std::max(bin, 0));
       p.ti_begin[i] = origin;
+      p.ti_end_woken[i] = 0;
       p.wake[i] = 0;
       if (s.bad < 0 && bad_value(st, i)) s.bad = i;
     }
   }
   if (!ctx.sync)
     for (std::uint32_t i = r.begin; i < r.end; ++i)
-      if (p.wake[i] && !p.active[i]) wake_up(st, s, i);
+      if (p.wake[i] && !p.active[i]) wake_up(st, i);
   summarise_bins(s, p, r.begin, r.end);
   raise_motion_bounds(st, s, r);
 }

@@ -233,13 +233,10 @@ template <class S> class Solver final : public HydroSolver {
     st_.slots[b].ghost = st_.scheme.needs_curl() ? ghost_block<true>(st_, b) : ghost_block<false>(st_, b);
   }
 
-  // After a fire: the time bins move on; the blocks active in it, or where the limiter shortened a
-  // step to start now, open steps in the next.
+  // After a fire: the time bins move on; the blocks active in it open steps in the next.
   void end_fire() {
     st_.clock.advance(st_.ctx);
     st_.active_before = st_.ctx.block_active;
-    for (std::size_t b = 0; b < st_.slots.size(); ++b)
-      if (std::exchange(st_.slots[b].opened, 0)) st_.active_before[b] = 1;
   }
 
   // An estimate of the first Courant step from the initial conditions, to place the tick.

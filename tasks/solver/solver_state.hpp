@@ -41,7 +41,7 @@ template <class S> struct SolverState {
 
   Range block_range(int b) const { return {grid->block_begin(b), grid->block_end(b)}; }
   LimiterParams limiter() const {
-    return {!prm.global_time_step ? prm.max_bin_difference : -1, 2 * physics::kernel_gamma<K> * prm.cfl, clock.tick};
+    return {!prm.global_time_step ? prm.max_bin_difference : -1, physics::kernel_gamma<K> * prm.cfl, clock.tick};
   }
   BinLimits bin_limits() const { return {prm.dt_max, prm.max_bin_difference}; }
 };

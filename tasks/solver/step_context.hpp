@@ -43,7 +43,6 @@ struct alignas(64) BlockSlot {
   std::int64_t next_end = 0;    // earliest tick at which a particle's step ends
   int min_bin = 0, max_bin = 0; // bins in the block (valid where next_end is)
   std::uint32_t active = 0;     // particles updated in this step
-  std::uint32_t opened = 0;     // sleeping particles the limiter woke whose new step starts next
   double h_max = 0, v_max = 0, a_max = 0;
   std::int64_t bad = -1;        // first particle with a non-finite or unphysical value
   std::int64_t slow = -1;       // first particle whose time step fell below dt_min

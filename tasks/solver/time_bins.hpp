@@ -91,13 +91,18 @@ inline void plan_blocks(StepContext& ctx, std::span<const BlockSlot> slots, cons
 }
 
 // A particle's step in the fire of ctx.
+// The tick at which particle i's current step ends.
+inline std::int64_t step_end(const CoreFields& p, std::uint32_t i) {
+  return p.ti_end_woken[i] ? p.ti_end_woken[i] : p.ti_begin[i] + physics::bin_length(p.bin[i]);
+}
+
 class ParticleStep {
  public:
   ParticleStep(const StepContext& ctx, const TimeBins& clock, const CoreFields& p) : ctx_(ctx), clock_(clock), p_(p) {}
 
   double t_begin(std::uint32_t i) const { return clock_.t0 + static_cast<double>(p_.ti_begin[i]) * clock_.tick; }
-  std::int64_t ti_end(std::uint32_t i) const { return p_.ti_begin[i] + physics::bin_length(p_.bin[i]); }
-  double full_step(std::uint32_t i) const { return static_cast<double>(physics::bin_length(p_.bin[i])) * clock_.tick; }
+  std::int64_t ti_end(std::uint32_t i) const { return step_end(p_, i); }
+  double full_step(std::uint32_t i) const { return static_cast<double>(ti_end(i) - p_.ti_begin[i]) * clock_.tick; }
   // A step cut short to end with this one, synchronised at t_limit.
   bool is_cut(std::uint32_t i) const { return ctx_.sync && static_cast<double>(ti_end(i)) > ctx_.ti_sync + 0.5; }
   // The length of the particle's current step: as planned, or up to the end of this step if cut.
@@ -133,7 +138,7 @@ inline void summarise_bins(BlockSlot& s, const CoreFields& p, std::uint32_t begi
   s.min_bin = physics::max_bin;
   s.max_bin = 0;
   for (std::uint32_t i = begin; i < end; ++i) {
-    s.next_end = std::min(s.next_end, p.ti_begin[i] + physics::bin_length(p.bin[i]));
+    s.next_end = std::min(s.next_end, step_end(p, i));
     s.min_bin = std::min<int>(s.min_bin, p.bin[i]);
     s.max_bin = std::max<int>(s.max_bin, p.bin[i]);
   }

@@ -165,7 +165,14 @@ TEST_CASE("a checkpoint of another format or scheme signature is refused, naming
   const io::StoredArray old_format{{'u', 1}, {reinterpret_cast<const std::byte*>(&four),
                                                reinterpret_cast<const std::byte*>(&four + 1)}};
   CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("solver/format", old_format)),
-                       doctest::Contains("format 4, but this build reads format 5"), input_error);
+                       doctest::Contains("format 4, but this build reads format 6"), input_error);
+  // A woken step that ends before it began.
+  io::StoredArray woken = arrays["particles/ti_end_woken"];
+  REQUIRE(woken.type == io::ElementType{'i', 8});
+  const std::int64_t before_start = -1;
+  std::memcpy(woken.bytes.data(), &before_start, sizeof before_start);
+  CHECK_THROWS_WITH_AS(Engine::from_checkpoint(edited("particles/ti_end_woken", woken)),
+                       doctest::Contains("has a woken step ending at tick -1, not after its start"), input_error);
   // An array of the wrong type (the particle IDs as float64) is refused by name, not reinterpreted.
   io::StoredArray ids = arrays["particles/id"];
   ids.type = {'f', 8};

@@ -11,15 +11,14 @@ results are bitwise identical for any thread count, so they are stable on one bu
 means with the engine's default time stepping, individual time steps (TimeIntegration:
 global_time_step 0, max_bin_difference 2); the figures with global steps are given where they differ.
 
-  sedov   3D, res 32 (32,768 particles), P0 = 1e-6, t = 0.05, sedov_3d.yml with CFL_condition 0.05:
+  sedov   3D, res 32 (32,768 particles), P0 = 1e-6, t = 0.05, sedov_3d.yml as it is (CFL 0.1):
           no NaN or inf in the final snapshot, density and entropy > 0; total energy (kinetic +
-          thermal, from the snapshots) within 1e-3 of the initial; the shock front radius
-          (score.py sedov R_front_ratio) within 5% of the exact R_shock.
-          Why CFL 0.05: the energy error is the time integration's error (it falls with the step,
-          and is mostly made in the first steps of the blast). With the scene's CFL 0.1 it is 2.3e-3
-          at res 32 (global steps: 1.0e-3 to 1.13e-3; res 24 1.03e-3, res 16 0.90e-3), above the
-          1e-3 asked for; CFL 0.05 gives 7.2e-4 (global steps: 2.8e-4).
-          Measured at CFL 0.05: front 1.0276 R_shock (peak 0.9218), E1/E0 - 1 = 7.16e-4.
+          thermal, from the snapshots) within 1e-3 of the initial (hard-case issue's bound; SWIFT's
+          Gadget-2 flavour makes 1.9e-3 on 64^3); the shock front radius (score.py sedov
+          R_front_ratio) within 5% of the exact R_shock.
+          Measured: E1/E0 - 1 = 7.2e-4 (global steps: 9.3e-4). Before a woken particle's step was
+          kept one leapfrog step and sleepers were woken at half the pair's Courant step it was
+          1.15e-3, and this case ran at CFL 0.05 (7.2e-4 there then).
   noh     2D, --box 2, res 32 (4,096 particles), t = 0.6, noh_2d.yml: the post-shock plateau (median
           over 0.05 < r < 0.9 r_shock) within 10% of 16; the central density (wall heating) printed.
           Measured: plateau 14.57 = 0.911 of 16 (global steps 14.60), centre 7.73; the margin to the
@@ -110,10 +109,10 @@ def energy(s):
 
 def sedov(c):
     ic = c.ic("sedov", "make_sedov.py", "--dim", "3", "--res", "32", "--P0", "1e-6")
-    files, wall = c.run("sedov_3d", ic, "sedov", "SPH:CFL_condition=0.05")
+    files, wall = c.run("sedov_3d", ic, "sedov")
     s0, s1 = score.read_snapshot(files[0]), score.read_snapshot(files[-1])
     score.need(s1, "m", "u", "A", "h")
-    c.lines.append(f"sedov 3D res 32 (N {len(s1['rho'])}), t = {s1['t']:g}, CFL 0.05: {wall:.1f} s")
+    c.lines.append(f"sedov 3D res 32 (N {len(s1['rho'])}), t = {s1['t']:g}: {wall:.1f} s")
     bad = [k for k in ("x", "v", "rho", "P", "u", "A", "h", "m") if not np.all(np.isfinite(s1[k]))]
     c.check(not bad, f"no NaN/inf in the final snapshot{' (bad: ' + ', '.join(bad) + ')' if bad else ''}")
     c.check(s1["rho"].min() > 0, f"min density {s1['rho'].min():.4g} > 0")

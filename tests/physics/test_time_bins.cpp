@@ -101,10 +101,11 @@ TEST_CASE("momentum with mixed bins is conserved to the integration error, and t
   MESSAGE("|dP| / sum m|v| to t = 0.01: one shared step ", shared, "; individual steps ", mixed, " (CFL 0.1), ",
           mixed_half, " (CFL 0.05), ", mixed_eighth, " (CFL 0.0125)");
   CHECK(shared < 1e-13);
-  // A particle and its slower neighbour are kicked over different steps, and a woken particle's
-  // step is cut where its opening kick did not plan it (the limiter's correction is exact only to
-  // first order in the cut): the error falls at least as dt, checked over a factor 4 in dt (from
-  // CFL 0.05: at 0.1 few particles are woken, so 0.1 and 0.05 need not be ordered).
+  // A particle and its slower neighbour are kicked over different steps, and a woken particle
+  // drifted with the velocity of the longer step it was given until the wake-up shortened it (the
+  // limiter's correction is exact only to first order in the cut): the error falls at least as dt,
+  // checked over a factor 4 in dt (from CFL 0.05: at 0.1 few particles are woken, so 0.1 and 0.05
+  // need not be ordered).
   CHECK(mixed < 1e-2);
   CHECK(mixed_eighth < 0.25 * mixed_half);
 }

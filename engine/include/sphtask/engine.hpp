@@ -81,7 +81,7 @@ struct Config {
     bool global_time_step = false;
     // The time-step limiter (Saitoh & Makino 2009): neighbours' bins differ by at most this many
     // (a factor 2 each); sleeping neighbours of an active particle are woken up. < 0: off.
-    int max_bin_difference = 2;
+    int max_bin_difference = 3;
   } time_integration;
   struct InitialConditions {
     bool periodic = true;                    // false: open boundaries, nothing wraps
