@@ -9,7 +9,7 @@ tools/score.py (imported). Every case prints its measured figures; the bounds of
 measured" kind were set from the values measured when the test was written (in the comments; the
 results are bitwise identical for any thread count, so they are stable on one build). "Measured"
 means with the engine's default time stepping, individual time steps (TimeIntegration:
-global_time_step 0, max_bin_difference 2); the figures with global steps are given where they differ.
+global_time_step 0, max_bin_difference 3); the figures with global steps are given where they differ.
 
   sedov   3D, res 32 (32,768 particles), P0 = 1e-6, t = 0.05, sedov_3d.yml as it is (CFL 0.1):
           no NaN or inf in the final snapshot, density and entropy > 0; total energy (kinetic +
@@ -25,12 +25,12 @@ global_time_step 0, max_bin_difference 2); the figures with global steps are giv
           10% bound is small at this resolution (res 24: 0.883, res 64 is SWIFT's 128^2).
   square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme):
           L1_P_rel < 2 x SWIFT's Gadget-2 figure (0.036): ours is 1.75 x SWIFT's with the same scheme
-            (0.0632; an open difference); a contact with runaway surface tension is far above;
+            (0.0627; an open difference); a contact with runaway surface tension is far above;
           f_out (dense particles outside the square) below the outermost layer's share of the dense
             particles, 4 (k - 1) / k^2 for a k x k square (k = 32: 0.121): the contact moved by less than
             one spacing (measured 0.1016);
           corner_gap (in dense spacings) below that of the inscribed circle, (sqrt 2 - 1) k / 2 (6.63):
-            the square has not become a disc (measured 4.92).
+            the square has not become a disc (measured 4.93).
   gresho  res 64 (4,096 particles), t = 1, gresho.yml: L1 v_phi within 10% of SWIFT's Gadget-2 figure
           at this resolution (0.19), with the Gadget-2 scheme and with density-energy SPH
           (SPH:scheme density_energy).
@@ -38,7 +38,8 @@ global_time_step 0, max_bin_difference 2); the figures with global steps are giv
           growth rate fitted over 0.1 <= t <= 0.5 is within a factor 3 of linear theory (5.92);
           kh.yml (Gadget-2 scheme) to t = 1 runs without error (its fitted rate is printed).
           Measured: modern sigma_fit 4.378 (0.739 of linear; global steps 4.377), amplitude 0.21 at
-          t = 2; Gadget-2 scheme sigma_fit 1.96 (global steps 2.13), amplitude 0.013 at t = 1.
+          t = 2; Gadget-2 scheme sigma_fit 1.75 (global steps 2.13; 2.49 with 2 bins and the old
+          wake-ups: the fit to a mode that barely grows is noisy), amplitude 0.0015 at t = 1.
 """
 import glob
 import os
