@@ -90,12 +90,13 @@ inline void plan_blocks(StepContext& ctx, std::span<const BlockSlot> slots, cons
   if (ctx.block_starting.size() != nb) ctx.block_starting.assign(nb, 1);
 }
 
-// A particle's step in the fire of ctx.
-// The tick at which particle i's current step ends.
+// The tick at which particle i's current step ends: 2^bin after its start, unless a wake-up
+// shortened it.
 inline std::int64_t step_end(const CoreFields& p, std::uint32_t i) {
   return p.ti_end_woken[i] ? p.ti_end_woken[i] : p.ti_begin[i] + physics::bin_length(p.bin[i]);
 }
 
+// A particle's step in the fire of ctx.
 class ParticleStep {
  public:
   ParticleStep(const StepContext& ctx, const TimeBins& clock, const CoreFields& p) : ctx_(ctx), clock_(clock), p_(p) {}
