@@ -32,6 +32,17 @@ find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# Runs across MPI ranks (mpirun -np R sphtask ...) where an MPI library is installed; the same
+# program runs alone without mpirun, and a build without MPI is today's engine. METIS, if found,
+# partitions the blocks over the ranks (else contiguous runs of blocks do).
+find_package(MPI COMPONENTS C QUIET)
+option(SPHTASK_MPI "Build with MPI (OpenMPI: libopenmpi-dev)" ${MPI_C_FOUND})
+if(SPHTASK_MPI)
+  find_package(MPI COMPONENTS C REQUIRED)
+  find_path(METIS_INCLUDE_DIR metis.h)
+  find_library(METIS_LIBRARY metis)
+endif()
+
 # Flags shared by every target of the project.
 add_library(sphtask_flags INTERFACE)
 # No fused multiply-add contraction: the same expression rounds the same way everywhere, so a

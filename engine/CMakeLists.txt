@@ -10,6 +10,7 @@ add_library(sphtask_engine SHARED
   src/run_files.cpp
   src/run_logs.cpp
   src/checkpoint.cpp
+  src/communicator.cpp
   src/output_lock.cpp
   src/thread_check.cpp
   src/parameters.cpp

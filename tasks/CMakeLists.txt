@@ -3,8 +3,23 @@ file(GLOB scheme_units CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schemes/*/r
 add_library(sphtask_tasks STATIC
   cells/cell_grid.cpp
   cells/cell_tree.cpp
+  comm/comm.cpp
+  comm/domain.cpp
   graph/task_graph.cpp
   schemes/registry.cpp
   solver/checkpoint.cpp
   ${scheme_units})
 target_link_libraries(sphtask_tasks PUBLIC sphtask_flags TBB::tbb fmt::fmt)
+# comm/ is the only code that includes mpi.h (its C API: not the C++ bindings, which would need
+# libmpi_cxx) and metis.h.
+set(sphtask_metis OFF)
+if(SPHTASK_MPI AND METIS_INCLUDE_DIR AND METIS_LIBRARY)
+  set(sphtask_metis ON)
+  target_include_directories(sphtask_tasks PRIVATE ${METIS_INCLUDE_DIR})
+  target_link_libraries(sphtask_tasks PRIVATE ${METIS_LIBRARY})
+endif()
+if(SPHTASK_MPI)
+  target_link_libraries(sphtask_tasks PUBLIC MPI::MPI_C)
+endif()
+set_source_files_properties(comm/comm.cpp comm/domain.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPHTASK_MPI=$<BOOL:${SPHTASK_MPI}>;SPHTASK_METIS=$<BOOL:${sphtask_metis}>;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")

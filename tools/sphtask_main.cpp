@@ -22,6 +22,11 @@ namespace {
 
 enum Exit { ok = 0, internal = 1, bad_input = 2, numerical = 3, output = 4, stopped = 5 };
 
+// Under mpirun: the run's ranks. Rank 0 prints; the others print only their own failures.
+const sphtask::MpiSession* mpi = nullptr;
+sphtask::Communicator world;
+bool root() { return world.rank() == 0; }
+
 // The first SIGINT or SIGTERM asks the run to stop after the current step (with a checkpoint);
 // the handler then steps aside, so a second signal ends the process at once.
 volatile std::sig_atomic_t stop_signal = 0;
@@ -37,6 +42,7 @@ struct Options {
   std::vector<std::string> shorthand;  // the dedicated options below, as overrides
   int default_res = 16;
   bool quiet = false, dry_run = false;
+  bool quiet_rank = false;  // -q as given (every rank's last line says what it sent)
   std::string timeline, timeline_steps, dump_graph, restart;
   bool restart_given = false;
   bool output_given = false;  // -o or Snapshots:output_dir on the command line
@@ -174,9 +180,9 @@ class Progress {
     return fmt::format("  {:.1f}% done, ~{} left", 100 * done, duration_text(elapsed * (1 - done) / done));
   }
 
-  void summary(const sphtask::Engine& e, const sphtask::Totals& start, int threads, double total_seconds) const {
+  void summary(const sphtask::Engine& e, const sphtask::Totals& start, const sphtask::Totals& end, int threads,
+               double total_seconds) const {
     const sphtask::MemoryStats m = e.memory();
-    const sphtask::Totals end = e.totals();
     const sphtask::GraphStats g = e.graph_stats();
     const double n = static_cast<double>(e.size());
     fmt::print("done: {} steps to t = {:.6g} in {:.3f} s ({:.3f} s in steps): {:.3e} particle-updates/s on {} threads\n",
@@ -230,12 +236,30 @@ void print_dry_run(const std::string& source, const sphtask::DryRun& d) {
              d.dry_run_rss / 1048576.0, d.particle_bytes / 1048576.0);
 }
 
+// Across ranks: a failure every rank sees alike (they all read the same input and share every
+// decision) is reported once, by rank 0, and every rank exits with its code; a failure of one
+// rank alone is reported by that rank, naming it, and ends every rank (MPI_Abort), so that none
+// waits for a rank that is gone.
 int fail(Exit code, const std::string& message) {
-  fmt::print(stderr, "sphtask: error: {}\n", message);
+  if (world.size() > 1 && !mpi->all_fail_together(5.0)) {
+    fmt::print(stderr, "sphtask: error (rank {} of {}): {}\n", world.rank(), world.size(), message);
+    std::fflush(stderr);
+    mpi->abort(code);
+  }
+  if (root()) fmt::print(stderr, "sphtask: error: {}\n", message);
   return code;
 }
 
-void warn(const std::string& message) { fmt::print(stderr, "sphtask: warning: {}\n", message); }
+void warn(const std::string& message) {
+  if (root()) fmt::print(stderr, "sphtask: warning: {}\n", message);
+}
+
+// Across ranks each writes its own timeline: tl.csv becomes tl.rank0.csv, tl.rank1.csv, ...
+std::string timeline_path(const std::string& path) {
+  if (world.size() == 1) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / fmt::format("{}.rank{}{}", p.stem().string(), world.rank(), p.extension().string())).string();
+}
 
 // The run itself, the same for a new engine and a restarted one.
 int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, const std::string& source,
@@ -251,12 +275,12 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
                scene.plan.t_end, engine.next_dt(), scene.plan.output_dir);
   for (const std::string& notice : engine.notices()) warn(notice);
 
-  if (!o.dump_graph.empty()) {
+  if (!o.dump_graph.empty() && root()) {
     const std::string summary = sphtask::tools::write_graph_dot(engine.graph_structure(), o.dump_graph);
     if (!o.quiet) fmt::print("graph {}: {}\n", o.dump_graph, summary);
   }
   std::optional<sphtask::tools::TimelineWriter> timeline;
-  if (!o.timeline.empty()) timeline.emplace(o.timeline, o.timeline_steps);
+  if (!o.timeline.empty()) timeline.emplace(timeline_path(o.timeline), o.timeline_steps);
   if (timeline && timeline->wants(1)) engine.record_timeline(true);
 
   Progress progress(o.quiet, engine.time(), scene.plan.t_end, scene.plan.max_steps);
@@ -282,15 +306,25 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   } catch (const sphtask::physics_error& e) {
     return fail(numerical, fmt::format("{}: {}", source, e.what()));
   }
+  const sphtask::Totals end = engine.totals();  // (collective)
   if (result.stopped) {
-    fmt::print(stderr, "sphtask: stopped by signal {} at t = {:.6g} (step {}); continue with --restart {}\n",
+    if (root())
+      fmt::print(stderr, "sphtask: stopped by signal {} at t = {:.6g} (step {}); continue with --restart {}\n",
                static_cast<int>(stop_signal), engine.time(), engine.steps(),
                result.checkpoint.substr(0, result.checkpoint.rfind('/')));
     return stopped;
   }
   if (!o.quiet)
-    progress.summary(engine, start, used_threads,
+    progress.summary(engine, start, end, used_threads,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const sphtask::CommunicationStats c = engine.communication();
+  if (c.ranks > 1 && !o.quiet_rank) {
+    const double steps = std::max<double>(1, static_cast<double>(engine.steps_in_run()));
+    fmt::print("rank {} of {}: sent {:.3f} MiB in {} messages ({:.1f} KiB and {:.1f} messages a step), {:.3f} s in "
+               "communication; blocks partitioned by {}, {} repartition(s)\n",
+               c.rank, c.ranks, c.bytes / 1048576.0, c.messages, c.bytes / 1024.0 / steps, c.messages / steps, c.seconds,
+               c.metis ? "METIS" : "runs of blocks", c.repartitions);
+  }
   return ok;
 }
 
@@ -316,7 +350,7 @@ int restart(const Options& o, const std::vector<std::string>& overrides) {
   std::string checkpoint;
   for (const std::string& path : found) {
     try {
-      engine.emplace(sphtask::Engine::from_checkpoint(path, &plan, threads > 0 ? threads : -1));
+      engine.emplace(sphtask::Engine::from_checkpoint(path, &plan, threads > 0 ? threads : -1, world));
       checkpoint = path;
       break;
     } catch (const sphtask::input_error& e) {
@@ -353,6 +387,9 @@ int main(int argc, char** argv) {
   CLI::App app{"sphtask: SPH on a oneTBB task graph (Gadget-2 entropy SPH by default)"};
   Options o;
   add_options(app, o);
+  const sphtask::MpiSession session;  // MPI, if mpirun started this process
+  mpi = &session;
+  world = session.world();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -362,6 +399,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(bad_input, e.what());
   }
+  o.quiet_rank = o.quiet;
+  if (!root()) o.quiet = true;  // one rank's progress lines
 
   // From here on a signal stops the run after its current (or first) step, with a checkpoint. A
   // file-size limit (ulimit -f) is a write error, not a signal that kills the process.
@@ -395,13 +434,13 @@ int main(int argc, char** argv) {
     if (o.dry_run) {
       const sphtask::DryRun d = builtin ? sphtask::dry_run(arrays(), scene.config)
                                         : sphtask::dry_run(scene.ic_file, scene.config);
-      print_dry_run(source, d);
+      if (root()) print_dry_run(source, d);
       return ok;
     }
 
     try {
-      sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config)
-                                       : sphtask::Engine::from_file(scene.ic_file, scene.config);
+      sphtask::Engine engine = builtin ? sphtask::Engine::from_arrays(arrays(), scene.config, world)
+                                       : sphtask::Engine::from_file(scene.ic_file, scene.config, world);
       return run(o, engine, scene, source, t0);
     } catch (const sphtask::physics_error& e) {  // in the first density pass
       return fail(numerical, fmt::format("{}: {}", source, e.what()));

@@ -17,6 +17,8 @@ namespace sphtask {
 
 void Engine::write_checkpoint(const std::string& path, const RunPlan& plan) const {
   const EngineState& e = *impl_;
+  e.synchronise();
+  if (!e.root()) return;  // one checkpoint of the whole state: it continues on any number of ranks
   tasks::Checkpoint state = e.solver->save();
   tasks::put_value(state, "engine/time", e.time);
   tasks::put_value(state, "engine/dt_next", e.dt_next);
@@ -38,7 +40,7 @@ void Engine::write_checkpoint(const std::string& path, const RunPlan& plan) cons
   }
 }
 
-Engine Engine::from_checkpoint(const std::string& path, RunPlan* plan, int threads) {
+Engine Engine::from_checkpoint(const std::string& path, RunPlan* plan, int threads, const Communicator& comm) {
   tasks::Checkpoint state;
   try {
     for (auto& [name, a] : io::read_checkpoint_file(path)) state[name] = {a.type.kind, a.type.size, std::move(a.bytes)};
@@ -57,7 +59,7 @@ Engine Engine::from_checkpoint(const std::string& path, RunPlan* plan, int threa
     tasks::restore_from(box, state, "engine/box");
     if (box.size() != 3) throw std::invalid_argument("checkpoint: engine/box does not hold 3 values");
     impl = std::make_unique<Impl>(scene.config, tasks::value_of<int>(state, "engine/dimension"),
-                                  std::array<double, 3>{box[0], box[1], box[2]}, state);
+                                  std::array<double, 3>{box[0], box[1], box[2]}, state, detail::comm_of(comm));
     impl->time = tasks::value_of<double>(state, "engine/time");
     impl->dt_next = tasks::value_of<double>(state, "engine/dt_next");
     impl->steps = tasks::value_of<std::int64_t>(state, "engine/steps");

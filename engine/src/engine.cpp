@@ -23,18 +23,18 @@ Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
 Engine& Engine::operator=(Engine&&) noexcept = default;
 
-Engine Engine::from_file(const std::string& path, const Config& config) {
+Engine Engine::from_file(const std::string& path, const Config& config, const Communicator& comm) {
   io::InitialConditions ic;
   try {
     ic = io::read_ic(path);
   } catch (const io::InputError& e) {
     throw input_error(e.what());
   }
-  return Engine(std::make_unique<Impl>(config, std::move(ic)));
+  return Engine(std::make_unique<Impl>(config, std::move(ic), true, detail::comm_of(comm)));
 }
 
-Engine Engine::from_arrays(const ParticleArrays& arrays, const Config& config) {
-  return Engine(std::make_unique<Impl>(config, detail::ic_from_arrays(arrays)));
+Engine Engine::from_arrays(const ParticleArrays& arrays, const Config& config, const Communicator& comm) {
+  return Engine(std::make_unique<Impl>(config, detail::ic_from_arrays(arrays), true, detail::comm_of(comm)));
 }
 
 int Engine::dimension() const { return impl_->dimension; }
@@ -56,6 +56,7 @@ void Engine::run_until(double t_end, const std::function<void(const StepInfo&)>&
 }
 
 FieldView Engine::field(std::string_view name) const {
+  impl_->synchronise();
   try {
     tasks::FieldColumns f;
     impl_->arena.execute([&] { f = impl_->solver->field(name); });  // a derived field is computed in parallel
@@ -65,26 +66,17 @@ FieldView Engine::field(std::string_view name) const {
   }
 }
 
-std::span<const std::int64_t> Engine::ids() const { return impl_->solver->ids(); }
+std::span<const std::int64_t> Engine::ids() const {
+  impl_->synchronise();
+  return impl_->solver->ids();
+}
 
 std::vector<std::string> Engine::field_names() const { return impl_->solver->field_names(); }
 
 Totals Engine::totals() const {
-  const int D = impl_->dimension;
-  const FieldView m = field("m"), v = field("v"), u = field("u");
-  Totals t;
-  for (std::size_t i = 0; i < m.size; ++i) {
-    double v2 = 0;
-    for (int d = 0; d < D; ++d) {
-      t.momentum[d] += m.data[0][i] * v.data[d][i];
-      v2 += v.data[d][i] * v.data[d][i];
-    }
-    t.mass += m.data[0][i];
-    t.kinetic += 0.5 * m.data[0][i] * v2;
-    t.momentum_scale += m.data[0][i] * std::sqrt(v2);
-    t.thermal += m.data[0][i] * u.data[0][i];
-  }
-  return t;
+  tasks::SumTotals t;
+  impl_->arena.execute([&] { t = impl_->solver->totals(); });  // a derived u is computed in parallel
+  return {t.mass, t.kinetic, t.thermal, t.momentum, t.momentum_scale};
 }
 
 void Engine::write_snapshot(const std::string& path) const { impl_->write_snapshot(path); }
@@ -189,5 +181,11 @@ DryRun dry_run(const ParticleArrays& arrays, const Config& config) {
 GraphStats Engine::graph_stats() const { return graph_stats_of(*impl_->solver); }
 
 MemoryStats Engine::memory() const { return {impl_->solver->particle_bytes(), peak_resident_bytes()}; }
+
+CommunicationStats Engine::communication() const {
+  const tasks::Comm& c = impl_->comm;
+  return {c.rank(),       c.size(), c.counters().bytes, c.counters().messages, c.counters().wait_seconds,
+          impl_->solver->grid_info().repartitions, tasks::partitioned_by_metis()};
+}
 
 }  // namespace sphtask

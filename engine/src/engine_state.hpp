@@ -15,15 +15,18 @@
 
 #include "io/error.hpp"
 #include "io/ic_reader.hpp"
+#include "communicator.hpp"
 #include "particle_setup.hpp"
 #include "snapshot.hpp"
 #include "thread_check.hpp"
+#include "tasks/comm/domain.hpp"
 #include "tasks/solver/hydro_solver.hpp"
 
 namespace sphtask {
 
 struct EngineState {
   Config config;
+  tasks::Comm comm;                 // the ranks of the run (alone by default)
   int dimension = 3;
   std::array<double, 3> box{};
   std::int64_t steps = 0;
@@ -44,9 +47,10 @@ struct EngineState {
   RunPlan plan;                     // of the run in progress (its /Parameters in snapshots)
 
   // With initialise false only the cells and the graph are built (a dry run).
-  EngineState(const Config& c, io::InitialConditions ic, bool initialise = true)
-      : config(c), dimension(ic.dimension), box(ic.box), time(ic.time), arena(threads_of(c)) {
-    const tasks::HydroParams params = detail::hydro_params(config, dimension, box, time);
+  EngineState(const Config& c, io::InitialConditions ic, bool initialise = true, tasks::Comm ranks = {})
+      : config(c), comm(std::move(ranks)), dimension(ic.dimension), box(ic.box), time(ic.time), arena(threads_of(c)) {
+    tasks::HydroParams params = detail::hydro_params(config, dimension, box, time);
+    params.comm = comm;
     detail::check_threads_can_start(arena.max_concurrency());
     if (ic.path != "arrays") ic_file = ic.path;
     if (ic.other_particles > 0)
@@ -61,9 +65,11 @@ struct EngineState {
   }
 
   // A solver continuing a checkpoint.
-  EngineState(const Config& c, int dim, const std::array<double, 3>& box_size, const tasks::Checkpoint& state)
-      : config(c), dimension(dim), box(box_size), arena(threads_of(c)) {
-    const tasks::HydroParams params = detail::hydro_params(config, dimension, box, 0);
+  EngineState(const Config& c, int dim, const std::array<double, 3>& box_size, const tasks::Checkpoint& state,
+              tasks::Comm ranks = {})
+      : config(c), comm(std::move(ranks)), dimension(dim), box(box_size), arena(threads_of(c)) {
+    tasks::HydroParams params = detail::hydro_params(config, dimension, box, 0);
+    params.comm = comm;
     detail::check_threads_can_start(arena.max_concurrency());
     guarded([&] { solver = refused_as_input([&] { return tasks::restore_hydro_solver(state, params); }); });
   }
@@ -111,8 +117,15 @@ struct EngineState {
   // The scene in force: the settings, the run in progress, the IC file (a snapshot's /Parameters).
   Scene scene() const { return {config, plan, ic_file}; }
 
+  bool root() const { return comm.rank() == 0; }
+
+  // Every rank's particles on every rank (collective; nothing to do alone or twice in a step).
+  void synchronise() const { solver->synchronise(); }
+
+  // Collective; rank 0 writes.
   void write_snapshot(const std::string& path) const {
-    detail::write_snapshot(path, {*solver, scene(), dimension, box, time});
+    synchronise();
+    if (root()) detail::write_snapshot(path, {*solver, scene(), dimension, box, time});
   }
 };
 

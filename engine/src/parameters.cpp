@@ -206,6 +206,7 @@ const std::vector<Param>& table() {
       param("ExternalPotential:timestep_mult", [](Scene& s) -> auto& { return s.config.external_potential.timestep_mult; }),
       param("Scheduler:threads", [](Scene& s) -> auto& { return s.config.scheduler.threads; }),
       param("Scheduler:block_particles", [](Scene& s) -> auto& { return s.config.scheduler.block_particles; }),
+      param("DomainDecomposition:trigger", [](Scene& s) -> auto& { return s.config.domain_decomposition.trigger; }),
       param("InternalUnitSystem:UnitMass_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitMass_in_cgs; }),
       param("InternalUnitSystem:UnitLength_in_cgs", [](Scene& s) -> auto& { return s.config.units.UnitLength_in_cgs; }),
       param("InternalUnitSystem:UnitVelocity_in_cgs",
@@ -304,7 +305,7 @@ std::string to_yaml(const Scene& scene) {
 }
 
 bool may_change_on_restart(std::string_view key) {
-  for (std::string_view prefix : {"Snapshots:", "Restarts:", "Statistics:"})
+  for (std::string_view prefix : {"Snapshots:", "Restarts:", "Statistics:", "DomainDecomposition:"})
     if (key.substr(0, prefix.size()) == prefix) return true;
   return key == "TimeIntegration:time_end" || key == "TimeIntegration:max_steps" || key == "Scheduler:threads";
 }

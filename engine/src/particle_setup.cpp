@@ -105,6 +105,7 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
                                    std::pair{"InternalUnitSystem:UnitTemp_in_cgs", u.UnitTemp_in_cgs}})
     check(value > 0 && std::isfinite(value), key, value, "a positive finite number");
   check(c.scheduler.block_particles >= 1, "Scheduler:block_particles", c.scheduler.block_particles, ">= 1");
+  check(c.domain_decomposition.trigger >= 0, "DomainDecomposition:trigger", c.domain_decomposition.trigger, ">= 0");
 
   tasks::HydroParams p;
   p.scheme = sph.scheme;
@@ -155,6 +156,7 @@ tasks::HydroParams hydro_params(const Config& c, int dimension, const std::array
   p.dt_min = ti.dt_min;
   p.dt_max = ti.dt_max;
   p.block_particles = c.scheduler.block_particles;
+  p.repartition_trigger = c.domain_decomposition.trigger;
   return p;
 }
 

@@ -113,6 +113,9 @@ class XdmfIndex {
 
 RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const std::string& used_parameters) {
   EngineState& e = *impl_;
+  // Across ranks every rank runs this loop alike (its decisions read only what all ranks share),
+  // and rank 0 alone touches the output directory.
+  const bool root = e.root();
   const bool resume = e.resumed;
   const double start = resume ? e.run_start : e.time;
   check_plan(plan, start, static_cast<std::int64_t>(e.solver->size()), observer);
@@ -121,27 +124,28 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
   const bool periodic_checkpoints = plan.checkpoint_dt > 0 || plan.checkpoint_hours > 0;
   const bool checkpoints = periodic_checkpoints || observer.stop_requested;
   const std::string checkpoint_dir = plan.checkpoint_dir.empty() ? plan.output_dir + "/restart" : plan.checkpoint_dir;
-  detail::prepare_output_dir(plan.output_dir);
-  if (checkpoints) detail::check_can_create(checkpoint_dir);
-  if (resume) {
+  if (root) detail::prepare_output_dir(plan.output_dir);
+  if (root && checkpoints) detail::check_can_create(checkpoint_dir);
+  if (resume && root) {
     const std::optional<std::uint64_t> last = detail::OutputLock::last_run(plan.output_dir);
     if (last && *last != e.run_id)
       throw input_error(fmt::format(
           "{}: holds the outputs of another run ({:016x}) than the checkpoint's ({:016x}); continue it into "
           "another directory (-o)",
           plan.output_dir, *last, e.run_id));
-  } else {
-    e.run_id = detail::new_run_id();
+  } else if (!resume) {
+    e.run_id = detail::new_run_id();  // (rank 0's is the one written)
   }
-  const detail::OutputLock lock(plan.output_dir, e.run_id);
+  std::optional<detail::OutputLock> lock;
+  if (root) lock.emplace(plan.output_dir, e.run_id);
   std::optional<detail::OutputLock> checkpoint_lock;
-  if (checkpoints && fs::weakly_canonical(checkpoint_dir).parent_path() != fs::weakly_canonical(plan.output_dir) &&
+  if (root && checkpoints && fs::weakly_canonical(checkpoint_dir).parent_path() != fs::weakly_canonical(plan.output_dir) &&
       fs::exists(checkpoint_dir))
     checkpoint_lock.emplace(checkpoint_dir, e.run_id);
   // A new run's outputs replace an earlier run's: set aside now, removed once this run has
   // written its first snapshot (and put back if it fails before).
   detail::ReplacedFiles replaced;
-  if (!resume) {
+  if (!resume && root) {
     const std::vector<fs::path> snapshots = detail::snapshots_in(plan.output_dir, plan.basename);
     std::vector<fs::path> others = detail::failed_snapshot(plan.output_dir, plan.basename);
     for (const char* name : {detail::timesteps_file, detail::statistics_file})
@@ -164,16 +168,19 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
     e.last_written = -unlimited;
   }
   e.next_checkpoint = next_on_schedule(e.run_start, plan.checkpoint_dt, e.time);
-  if (!used_parameters.empty()) io::write_text_file(plan.output_dir + "/used_parameters.yml", used_parameters);
-  detail::RunLogs logs(plan.output_dir, resume);
+  if (root && !used_parameters.empty()) io::write_text_file(plan.output_dir + "/used_parameters.yml", used_parameters);
+  std::optional<detail::RunLogs> logs;
+  if (root) logs.emplace(plan.output_dir, resume);
   const auto wall_start = std::chrono::steady_clock::now();
   const double statistics_dt = plan.statistics_dt > 0 ? plan.statistics_dt
                                : std::isfinite(plan.t_end) ? (plan.t_end - start) / 100
                                                            : 0;
   double last_statistics = resume ? e.time : -unlimited;  // (continued: the schedule goes on from here)
   auto statistics = [&](bool synchronised) {
-    logs.statistics(e.steps, e.time, synchronised, totals(),
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    const Totals t = totals();  // (collective)
+    if (logs)
+      logs->statistics(e.steps, e.time, synchronised, t,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
     last_statistics = e.time;
   };
   // (without a schedule: every step)
@@ -199,16 +206,18 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
     write_snapshot(path);
     ++e.next_snapshot;
     e.last_written = e.time;
-    replaced.discard();
-    xdmf.add(path);
+    if (root) {
+      replaced.discard();
+      xdmf.add(path);
+    }
     if (observer.on_snapshot) observer.on_snapshot(path, e.time);
   };
   RunResult result;
   auto checkpoint = [&] {
-    detail::prepare_output_dir(checkpoint_dir);
+    if (root) detail::prepare_output_dir(checkpoint_dir);
     result.checkpoint = detail::checkpoint_name(checkpoint_dir, e.steps);
     write_checkpoint(result.checkpoint, plan);
-    detail::keep_newest_checkpoints(checkpoint_dir, 2);
+    if (root) detail::keep_newest_checkpoints(checkpoint_dir, 2);
     if (observer.on_checkpoint) observer.on_checkpoint(result.checkpoint, e.time);
   };
 
@@ -234,14 +243,15 @@ RunResult Engine::run(const RunPlan& plan, const RunObserver& observer, const st
       throw physics_error(fmt::format("{}; the last state is in {}", err.what(), path));
     }
     if (observer.on_step) observer.on_step(info);
-    logs.step(info);
+    if (logs) logs->step(info);
     if (statistics_due() || finished()) statistics(info.synchronised);
     if (e.time >= output && e.time < plan.t_end) snapshot();
-    const bool stop = observer.stop_requested && observer.stop_requested();
+    // A signal may reach the ranks in different steps: they stop together (one reduction a step).
+    const bool stop = e.comm.any(observer.stop_requested && observer.stop_requested());
     if (finished()) break;  // a stop asked for during the last step: the run ends as planned
     const bool due_time = e.time >= e.next_checkpoint;
-    const bool due_wall = plan.checkpoint_hours > 0 && std::chrono::steady_clock::now() - last_checkpoint_wall >=
-                                                           std::chrono::duration<double>(3600 * plan.checkpoint_hours);
+    const bool due_wall = e.comm.any(plan.checkpoint_hours > 0 && std::chrono::steady_clock::now() - last_checkpoint_wall >=
+                                                                     std::chrono::duration<double>(3600 * plan.checkpoint_hours));
     e.next_checkpoint = next_on_schedule(e.run_start, plan.checkpoint_dt, e.time);
     if (stop || due_time || due_wall) {
       checkpoint();

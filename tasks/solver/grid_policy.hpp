@@ -117,13 +117,14 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
   for (double& h : st.p.h) h = std::min(h, cap);
 }
 
-// After a sort particles are in other blocks: the blocks' time-step summaries are redone.
-// Each column is gathered into its new order in parallel over its rows (the same bits for any
-// thread count) and takes the scratch's storage, leaving its old one as the next column's scratch:
-// one scratch column, allocated by the host, whatever the number of threads (one per worker is
-// 2 MiB each at 64^3 particles: 32 MiB at 16 threads).
-template <class S> void sort_particles(SolverState<S>& st) {
-  const std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
+// Sorts the particles into the grid's cells; returns the permutation (new position k holds old
+// position order[k]). Each column is gathered into its new order in parallel over its rows (the
+// same bits for any thread count) and takes the scratch's storage, leaving its old one as the next
+// column's scratch: one scratch column, allocated by the host, whatever the number of threads (one
+// per worker is 2 MiB each at 64^3 particles: 32 MiB at 16 threads). The blocks' summaries are
+// summarise_blocks()'s, once the particles are current (across ranks, after take_over()).
+template <class S> std::vector<std::uint32_t> sort_particles(SolverState<S>& st) {
+  std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
   Column scratch(order.size());
   for (Column* c : st.p.columns()) {
     const Column& from = *c;
@@ -136,7 +137,14 @@ template <class S> void sort_particles(SolverState<S>& st) {
   if (st.bounds.capacity() < st.grid->node_count()) st.bounds = {};
   st.bounds.assign(st.grid->node_count(), {});
   st.active_before.assign(st.grid->num_blocks(), 1);  // which blocks hold starting steps is unknown now
+  return order;
+}
+
+// After a sort particles are in other blocks: the time-step summaries of this rank's blocks are
+// redone (across ranks, share_slots() then brings the others').
+template <class S> void summarise_blocks(SolverState<S>& st) {
   parallel_loop(st.grid->num_blocks(), 8, [&](std::size_t b) {
+    if (!st.domain.mine[b]) return;
     BlockSlot& s = st.slots[b];
     const Range r = st.block_range(static_cast<int>(b));
     s.drift_since_sort = 0;
@@ -148,8 +156,9 @@ template <class S> void sort_particles(SolverState<S>& st) {
 }
 
 // New cells at least min_width wide (at most widest_cells()), their blocks, and the particles
-// sorted into them (the caller builds the graph for them).
-template <class S> void regrid(SolverState<S>& st, double min_width) {
+// sorted into them (the caller builds the graph for them and summarises the blocks); returns the
+// sort's permutation.
+template <class S> std::vector<std::uint32_t> regrid(SolverState<S>& st, double min_width) {
   constexpr int D = SolverState<S>::D;
   const double width = std::min(min_width, widest_cells(st));
   const GridRegion region = grid_region(st, width);
@@ -158,7 +167,7 @@ template <class S> void regrid(SolverState<S>& st, double min_width) {
   st.slots.assign(st.grid->num_blocks(), BlockSlot{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
-  sort_particles(st);
+  return sort_particles(st);
 }
 
 }  // namespace sphtask::tasks

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tasks/comm/comm.hpp"
 #include "tasks/graph/task_graph.hpp"
 #include "tasks/particles/particles.hpp"
 #include "tasks/physics/potential.hpp"
@@ -61,6 +62,8 @@ struct HydroParams {
   double dt_min = 0, dt_max = std::numeric_limits<double>::infinity();
   int block_particles = 256;         // target particles per block (task granularity)
   double cell_margin = 1.25;         // new cells are this much wider than the largest support
+  Comm comm;                         // the ranks sharing the run (not a parameter: results do not depend on it)
+  double repartition_trigger = 0.1;  // across ranks: partition again above this imbalance of work
 };
 
 // The initial particles: the core fields and the IC's thermal variable, which the scheme takes.
@@ -91,6 +94,15 @@ struct GridInfo {
   double cell_width = 0;
   std::size_t pair_tasks = 0;
   int graph_builds = 0;
+  int repartitions = 0;              // across ranks: partitions of the same grid after the first
+};
+
+// The conserved totals: mass, momentum, kinetic and thermal energy, and sum m |v| (the scale of
+// momentum errors).
+struct SumTotals {
+  double mass = 0, kinetic = 0, thermal = 0;
+  std::array<double, 3> momentum{};
+  double momentum_scale = 0;
 };
 
 // A field of the current state: its component arrays (valid until the next step).
@@ -146,6 +158,12 @@ class HydroSolver {
   // the time bins and the blocks' summaries, with a format version and the signature of the
   // scheme and its parameters; restore_hydro_solver() continues bit for bit.
   virtual Checkpoint save() const = 0;
+  // Across ranks: every rank gets every particle's current state (collective: every rank calls it
+  // at the same point). Before save(), the fields, the snapshot's fields and the totals.
+  virtual void synchronise() = 0;
+  // Summed block by block, in block order: the same bits for any number of ranks, without moving
+  // particles (collective across ranks).
+  virtual SumTotals totals() const = 0;
 
   virtual std::size_t size() const = 0;
   virtual std::span<const std::int64_t> ids() const = 0;

@@ -18,6 +18,7 @@
 #include "tasks/physics/integer_time.hpp"
 #include "tasks/solver/checkpoint.hpp"
 #include "tasks/solver/diagnostics.hpp"
+#include "tasks/solver/distribution.hpp"
 #include "tasks/solver/ghost.hpp"
 #include "tasks/solver/grid_policy.hpp"
 #include "tasks/solver/integrator_nodes.hpp"
@@ -69,7 +70,7 @@ template <class S> class Solver final : public HydroSolver {
       plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
       ctx.first_pass = true;
       st_.h_cell_limit = ctx.h_cell_limit = st_.grid->min_cell_width() / gamma_K;
-      graph_->fire(false);
+      fire(false);
       // Some h may want more than the cells allow: start again with wider cells (the thermal
       // state is still the IC's), unless the cells already span a periodic box.
       if (report().h_capped == 0 || width >= widest_cells(st_)) {
@@ -100,22 +101,27 @@ template <class S> class Solver final : public HydroSolver {
     bool sorted = false;
     if (!fits(st_, m.support, m.drifted + m.this_drift)) {
       sorted = true;
-      // Particles change blocks: bring every block's predictions to now.
-      parallel_loop(st_.grid->num_blocks(), 8,
-                    [&](std::size_t b) { predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit); });
+      refresh_changed_halo(st_);  // (a rank's halo is current before a sort: take_over())
+      // Particles change blocks: bring every block's predictions to now (each rank those it keeps).
+      parallel_loop(st_.grid->num_blocks(), 8, [&](std::size_t b) {
+        if (st_.domain.kept[b]) predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit);
+      });
+      share_positions();  // every rank sorts every particle
       const double width = std::min(st_.prm.cell_margin * m.support + 2 * m.this_drift, widest_cells(st_));
       const bool same_cells = st_.prm.periodic && width == st_.grid->requested_width();  // already spanning the box
       if (!same_cells && (!sort_would_last(st_, m.support, m.this_drift) ||
                           cells_could_halve(st_, m.support, m.this_drift) || !inside_region(st_)))
         regrid(width);
       else
-        sort_particles(st_);
+        resort();
       drifted = 0;
+    } else {
+      refresh_changed_halo(st_);
     }
     plan_blocks(ctx, st_.slots, st_.neighbours, st_.active_before);
     st_.h_cell_limit = ctx.h_cell_limit = (st_.grid->min_cell_width() - 2 * (drifted + m.this_drift)) / gamma_K;
     if (!(ctx.h_cell_limit > 0)) fail_drift(st_, m.this_drift, m.v_max, ctx.dt, m.support);
-    graph_->fire(record);
+    fire(record);
     // Particles capped at the cell limit keep fewer neighbours than the target for this one step
     // (reported); their h now fills the cells, so the next step re-grids.
     report();
@@ -127,6 +133,53 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   Checkpoint save() const override { return save_checkpoint(st_); }
+
+  SumTotals totals() const override {
+    const Domain& dom = st_.domain;
+    constexpr int fields = 7;  // mass, 3 momenta, kinetic, thermal, sum m|v|
+    const std::vector<int>& mine = dom.owned[dom.rank];
+    std::vector<double> sums(fields * mine.size(), 0.0);
+    const double* u = tasks::field(st_, "u", derived_).data[0];  // stored, or derived by the scheme
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const Range r = st_.block_range(mine[k]);
+      double* t = &sums[fields * k];
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        const double m = st_.p.m[i];
+        double v2 = 0;
+        for (int d = 0; d < D; ++d) {
+          t[1 + d] += m * st_.p.v[d][i];
+          v2 += st_.p.v[d][i] * st_.p.v[d][i];
+        }
+        t[0] += m;
+        t[4] += 0.5 * m * v2;
+        t[5] += m * u[i];
+        t[6] += m * std::sqrt(v2);
+      }
+    }
+    Bytes bytes(sums.size() * sizeof(double));
+    std::memcpy(bytes.data(), sums.data(), bytes.size());
+    const std::vector<Bytes> all = st_.prm.comm.allgather(bytes);
+    std::vector<double> by_block(fields * st_.slots.size());
+    for (int q = 0; q < dom.ranks; ++q)
+      for (std::size_t k = 0; k < dom.owned[q].size(); ++k)
+        std::memcpy(&by_block[fields * dom.owned[q][k]], all[q].data() + fields * sizeof(double) * k, fields * sizeof(double));
+    SumTotals out;
+    for (std::size_t b = 0; b < st_.slots.size(); ++b) {
+      const double* t = &by_block[fields * b];
+      out.mass += t[0];
+      for (int d = 0; d < 3; ++d) out.momentum[d] += t[1 + d];
+      out.kinetic += t[4];
+      out.thermal += t[5];
+      out.momentum_scale += t[6];
+    }
+    return out;
+  }
+
+  void synchronise() override {
+    if (synchronised_) return;
+    gather_everything(st_);
+    synchronised_ = positions_shared_ = true;
+  }
 
   std::size_t size() const override { return st_.p.size(); }
   std::span<const std::int64_t> ids() const override { return st_.p.id; }
@@ -145,6 +198,7 @@ template <class S> class Solver final : public HydroSolver {
     g.cell_width = st_.grid->min_cell_width();
     g.pair_tasks = st_.grid->pair_tasks().size();
     g.graph_builds = st_.graph_builds;
+    g.repartitions = st_.repartitions;
     return g;
   }
   const TaskGraph& graph() const override { return *graph_; }
@@ -163,15 +217,55 @@ template <class S> class Solver final : public HydroSolver {
   }
 
  private:
+  // Across ranks every rank sorts every particle alike, from everyone's positions; each then
+  // takes the particles its blocks (and halo) hold now from the ranks that held them.
   void regrid(double min_width) {
+    BeforeSort was;
+    if (st_.grid) {
+      refresh_changed_halo(st_);
+      share_positions();
+      was = before_sort(st_);
+    }
     graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
-    tasks::regrid(st_, min_width);
+    const std::vector<std::uint32_t> order = tasks::regrid(st_, min_width);
     build_graph();
+    settle_sort(order, was);
+  }
+
+  // The same cells: the blocks are partitioned again if their work has become too unequal.
+  void resort() {
+    const BeforeSort was = before_sort(st_);
+    const std::vector<std::uint32_t> order = sort_particles(st_);
+    if (!st_.domain.alone() && imbalance(st_) > st_.prm.repartition_trigger) {
+      st_.domain = partition(st_);
+      st_.work.assign(st_.grid->num_blocks(), 0.0);
+      ++st_.repartitions;
+    }
+    settle_sort(order, was);
+  }
+
+  // After a sort with permutation `order`, from where the particles were (empty: every rank had everything).
+  void settle_sort(const std::vector<std::uint32_t>& order, const BeforeSort& was) {
+    if (!was.empty()) take_over(st_, was, order);
+    summarise_blocks(st_);
+    share_slots(st_);
+    st_.needed_before.assign(st_.grid->num_blocks(), 0);  // every kept block is current
+    positions_shared_ = false;
+  }
+
+  void share_positions() {
+    if (positions_shared_) return;
+    gather_positions(st_);
+    positions_shared_ = true;
   }
 
   // One step as data: the integrator's phases around the scheme's loops.
   void build_graph() {
     using enum PhaseShape;
+    st_.work.clear();
+    st_.domain = partition(st_);
+    st_.work.assign(st_.grid->num_blocks(), 0.0);
+    st_.needed_before.assign(st_.grid->num_blocks(), 0);  // (each rank holds the whole state it starts from)
     GraphDeclaration decl;
     decl.num_blocks = st_.grid->num_blocks();
     // Costs for the order of ready nodes: the particles a node updates (a pair of cells: both).
@@ -184,31 +278,66 @@ template <class S> class Solver final : public HydroSolver {
       for (const CellPair<D>& cp : t.pairs) w += cp.is_self() ? cell_size(cp.ci) : cell_size(cp.ci) + cell_size(cp.cj);
       decl.pair_task_weights.push_back(w);
     }
-    decl.phases.push_back({"kick1", per_block, [this](int b) { kick1(st_, b); }, {}});
-    decl.phases.push_back({"drift", per_block, [this](int b) { drift(st_, b); }, {}});
+    // Across ranks, a rank drifts its halo too (the same bits as its owner gets) and runs every
+    // pair task that touches a block of its own; the rest is its own blocks' (distribution.hpp).
+    const Domain& dom = st_.domain;
+    decl.phases.push_back({"kick1", per_block, [this](int b) { if (st_.domain.kept[b]) kick1(st_, b); }, {}});
+    decl.phases.push_back({"drift", per_block, [this](int b) { if (st_.domain.kept[b]) drift(st_, b); }, {}});
+    bool first_pairs = true;
     for (int k = 0; k < static_cast<int>(S::loops.size()); ++k) {
       const SchemeLoop& loop = S::loops[k];
+      if (loop.shape == pairs && !first_pairs && !dom.alone())
+        decl.phases.push_back({"halo", single, [this](int) { refresh_active_halo(st_); }, {}});
+      if (loop.shape == pairs) first_pairs = false;
       std::function<void(int)> body;
       if (loop.body == SchemeLoop::Body::density)
         body = [this](int t) { density(t); };
       else if (loop.body == SchemeLoop::Body::ghost)
-        body = [this](int b) { ghost(b); };
+        body = [this](int b) { if (st_.domain.mine[b]) ghost(b); };
       else if (loop.shape == pairs)
         body = [this, k](int t) {
-          if (task_active(t))
+          if (task_active(t) && task_mine(t))
             st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.limiter(), share_pieces);
         };
       else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
         body = [this, k](int b) {
-          if (st_.ctx.block_active[b]) st_.scheme.run_block(k, st_.block_range(b));
+          if (st_.ctx.block_active[b] && st_.domain.mine[b]) st_.scheme.run_block(k, st_.block_range(b));
         };
       decl.phases.push_back({std::string(loop.name), loop.shape, std::move(body), {}});
     }
-    decl.phases.push_back({"kick2", per_block, [this](int b) { kick2(st_, b); }, {}});
-    decl.phases.push_back({"timestep", per_block, [this](int b) { timestep(st_, b); }, {}});
-    decl.phases.push_back({"collect", single, [this](int) { st_.clock.collect(st_.ctx, st_.slots); }, {}});
+    decl.phases.push_back({"kick2", per_block, [this](int b) { if (st_.domain.mine[b]) kick2(st_, b); }, {}});
+    decl.phases.push_back({"timestep", per_block, [this](int b) { if (st_.domain.mine[b]) timestep(st_, b); }, {}});
+    decl.phases.push_back({"collect", single, [this](int) {
+      share_slots(st_);
+      st_.clock.collect(st_.ctx, st_.slots);
+    }, {}});
     graph_ = std::make_unique<TaskGraph>(std::move(decl));
     ++st_.graph_builds;
+  }
+
+  bool task_mine(int t) const {
+    for (int b : st_.grid->pair_tasks()[t].touched)
+      if (st_.domain.mine[b]) return true;
+    return false;
+  }
+
+  // One fire; across ranks, a block that reports a problem brings every particle to every rank,
+  // so that the diagnostic names its values wherever it is written.
+  void fire(bool record) {
+    graph_->fire(record);
+    st_.needed_before = st_.ctx.block_needed;
+    for (std::size_t b = 0; b < st_.slots.size(); ++b)
+      if (st_.ctx.block_active[b]) st_.work[b] += st_.slots[b].active;
+    positions_shared_ = false;
+    synchronised_ = st_.domain.alone();
+    if (synchronised_) return;
+    for (std::size_t b = 0; b < st_.slots.size(); ++b) {
+      const BlockSlot& s = st_.slots[b];
+      if (st_.ctx.block_active[b] && (s.ghost.failed >= 0 || s.bad >= 0 || s.slow >= 0)) {
+        synchronise();
+        return;
+      }
+    }
   }
 
   bool task_active(int t) const {
@@ -218,7 +347,7 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   void density(int t) {
-    if (!task_active(t)) return;
+    if (!task_active(t) || !task_mine(t)) return;
     const PairTask<D>& task = st_.grid->pair_tasks()[t];
     // With one shared step every particle is active: the loops with time bins serve both (one
     // instantiation less of every loop, which halves their compile time).
@@ -283,6 +412,8 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   SolverState<S> st_;
+  bool synchronised_ = true;      // every rank holds every particle's current state
+  bool positions_shared_ = false; // every rank holds every particle's current position
   std::unique_ptr<TaskGraph> graph_;
   mutable std::map<std::string, Column, std::less<>> derived_;  // storage behind field() of derived fields
 };

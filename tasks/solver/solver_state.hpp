@@ -9,6 +9,7 @@
 
 #include "tasks/cells/cell_bounds.hpp"
 #include "tasks/cells/cell_grid.hpp"
+#include "tasks/comm/domain.hpp"
 #include "tasks/loops/limiter.hpp"
 #include "tasks/loops/pair_loop.hpp"
 #include "tasks/physics/kernel.hpp"
@@ -38,6 +39,10 @@ template <class S> struct SolverState {
   double h_cell_limit = 0;                   // the largest h the cells allow (the predictions use it)
   int graph_builds = 0;
   StepContext ctx;                           // of the fire in progress: constant during it
+  Domain domain;                             // which blocks this rank updates (solver/distribution.hpp)
+  std::vector<std::uint8_t> needed_before;   // blocks the last fire needed (their halo copies are stale)
+  std::vector<double> work;                  // per block: particle updates since the last partition
+  int repartitions = 0;
 
   Range block_range(int b) const { return {grid->block_begin(b), grid->block_end(b)}; }
   LimiterParams limiter() const {
