@@ -54,9 +54,14 @@ std::vector<int> partition_blocks(const std::vector<std::vector<int>>& neighbour
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;  // the same partition on every run
   std::vector<idx_t> part(n);
+  // METIS may leave a part empty on a small graph of unequal weights (125 blocks over 7 ranks):
+  // then the runs of blocks (empty only where one block outweighs two ranks' shares).
   if (METIS_PartGraphKway(&nv, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, adjwgt.data(), &np, nullptr,
-                          nullptr, options, &cut, part.data()) == METIS_OK)
-    return std::vector<int>(part.begin(), part.end());
+                          nullptr, options, &cut, part.data()) == METIS_OK) {
+    std::vector<int> owner(part.begin(), part.end()), count(parts, 0);
+    for (int o : owner) ++count[o];
+    if (std::find(count.begin(), count.end(), 0) == count.end()) return owner;
+  }
 #else
   (void)neighbours;
 #endif

@@ -239,6 +239,7 @@ template <class S> class Solver final : public HydroSolver {
     if (!st_.domain.alone() && imbalance(st_) > st_.prm.repartition_trigger) {
       st_.domain = partition(st_);
       st_.work.assign(st_.grid->num_blocks(), 0.0);
+      localise_tasks();
       ++st_.repartitions;
     }
     settle_sort(order, was);
@@ -265,6 +266,7 @@ template <class S> class Solver final : public HydroSolver {
     st_.work.clear();
     st_.domain = partition(st_);
     st_.work.assign(st_.grid->num_blocks(), 0.0);
+    localise_tasks();
     st_.needed_before.assign(st_.grid->num_blocks(), 0);  // (each rank holds the whole state it starts from)
     GraphDeclaration decl;
     decl.num_blocks = st_.grid->num_blocks();
@@ -297,7 +299,7 @@ template <class S> class Solver final : public HydroSolver {
       else if (loop.shape == pairs)
         body = [this, k](int t) {
           if (task_active(t) && task_mine(t))
-            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, st_.grid->pair_tasks()[t], st_.limiter(), share_pieces);
+            st_.scheme.run_pairs(k, *st_.grid, st_.bounds, pair_task(t), st_.limiter(), share_pieces);
         };
       else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
         body = [this, k](int b) {
@@ -313,6 +315,26 @@ template <class S> class Solver final : public HydroSolver {
     }, {}});
     graph_ = std::make_unique<TaskGraph>(std::move(decl));
     ++st_.graph_builds;
+  }
+
+  // A pair task as this rank runs it: across ranks, without its cell pairs that touch no cell of
+  // this rank's blocks (they would only update halo copies). A particle's terms keep their order.
+  const PairTask<D>& pair_task(int t) const {
+    return st_.domain.alone() ? st_.grid->pair_tasks()[t] : local_tasks_[t];
+  }
+
+  void localise_tasks() {
+    local_tasks_.clear();
+    if (st_.domain.alone()) return;
+    std::vector<std::uint8_t> mine_cell(st_.grid->num_cells(), 0);
+    for (int b = 0; b < st_.grid->num_blocks(); ++b)
+      if (st_.domain.mine[b])
+        for (int c = st_.grid->block_first_cell(b); c < st_.grid->block_first_cell(b + 1); ++c) mine_cell[c] = 1;
+    for (const PairTask<D>& t : st_.grid->pair_tasks()) {
+      PairTask<D>& local = local_tasks_.emplace_back(PairTask<D>{t.owner, t.touched, {}});
+      for (const CellPair<D>& cp : t.pairs)
+        if (mine_cell[cp.ci] || mine_cell[cp.cj]) local.pairs.push_back(cp);
+    }
   }
 
   bool task_mine(int t) const {
@@ -348,7 +370,7 @@ template <class S> class Solver final : public HydroSolver {
 
   void density(int t) {
     if (!task_active(t) || !task_mine(t)) return;
-    const PairTask<D>& task = st_.grid->pair_tasks()[t];
+    const PairTask<D>& task = pair_task(t);
     // With one shared step every particle is active: the loops with time bins serve both (one
     // instantiation less of every loop, which halves their compile time).
     auto run = [&]<bool Curl>() {
@@ -412,6 +434,7 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   SolverState<S> st_;
+  std::vector<PairTask<D>> local_tasks_;  // across ranks: pair_task()
   bool synchronised_ = true;      // every rank holds every particle's current state
   bool positions_shared_ = false; // every rank holds every particle's current position
   std::unique_ptr<TaskGraph> graph_;

@@ -4,3 +4,4 @@ sphtask_test(test_shared_rounds SOURCES test_shared_rounds.cpp LIBS sphtask_task
 sphtask_test(test_solver SOURCES test_solver.cpp LIBS sphtask_tasks)
 sphtask_test(test_parameters SOURCES test_parameters.cpp LIBS sphtask::sphtask)
 sphtask_test(test_task_graph SOURCES test_task_graph.cpp LIBS sphtask_tasks)
+sphtask_test(test_domain SOURCES test_domain.cpp LIBS sphtask_tasks)
