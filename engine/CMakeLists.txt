@@ -32,7 +32,7 @@ target_link_libraries(sphtask_engine PRIVATE sphtask_flags sphtask_tasks sphtask
 
 install(TARGETS sphtask_engine EXPORT sphtaskTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/sphtask/engine.hpp
+install(FILES include/sphtask/engine.hpp include/sphtask/communicator.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/sphtask/version.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/sphtask/export.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphtask)

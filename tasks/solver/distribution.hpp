@@ -14,6 +14,7 @@
 //                      it, the particles a rank keeps now and did not keep before, from their owner
 //   before an output, a checkpoint or a diagnostic: every owned block to every rank
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <cstring>
 #include <span>
@@ -284,6 +285,67 @@ template <class S> double imbalance(const SolverState<S>& st) {
   for (std::size_t b = 0; b < st.work.size(); ++b) load[d.owner[b]] += st.work[b];
   const double total = std::accumulate(load.begin(), load.end(), 0.0);
   return total > 0 ? *std::max_element(load.begin(), load.end()) / (total / d.ranks) - 1 : 0;
+}
+
+// A rank's pair tasks: each without its cell pairs that touch no cell of the rank's blocks.
+template <class S> std::vector<PairTask<SolverState<S>::D>> local_pair_tasks(const SolverState<S>& st) {
+  constexpr int D = SolverState<S>::D;
+  std::vector<PairTask<D>> out;
+  if (st.domain.alone()) return out;
+  std::vector<std::uint8_t> mine_cell(st.grid->num_cells(), 0);
+  for (int b = 0; b < st.grid->num_blocks(); ++b)
+    if (st.domain.mine[b])
+      for (int c = st.grid->block_first_cell(b); c < st.grid->block_first_cell(b + 1); ++c) mine_cell[c] = 1;
+  for (const PairTask<D>& t : st.grid->pair_tasks()) {
+    PairTask<D>& local = out.emplace_back(PairTask<D>{t.owner, t.touched, {}});
+    for (const CellPair<D>& cp : t.pairs)
+      if (mine_cell[cp.ci] || mine_cell[cp.cj]) local.pairs.push_back(cp);
+  }
+  return out;
+}
+
+// The conserved totals, summed block by block in block order (u: every particle's internal
+// energy): the same bits for any number of ranks, from one allgather of each rank's blocks' sums.
+template <class S> SumTotals block_totals(const SolverState<S>& st, const double* u) {
+  constexpr int D = SolverState<S>::D;
+  constexpr int fields = 7;  // mass, 3 momenta, kinetic, thermal, sum m|v|
+  const Domain& dom = st.domain;
+  const std::vector<int>& mine = dom.owned[dom.rank];
+  std::vector<double> sums(fields * mine.size(), 0.0);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const Range r = st.block_range(mine[k]);
+    double* t = &sums[fields * k];
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      const double m = st.p.m[i];
+      double v2 = 0;
+      for (int d = 0; d < D; ++d) {
+        t[1 + d] += m * st.p.v[d][i];
+        v2 += st.p.v[d][i] * st.p.v[d][i];
+      }
+      t[0] += m;
+      t[4] += 0.5 * m * v2;
+      t[5] += m * u[i];
+      t[6] += m * std::sqrt(v2);
+    }
+  }
+  Bytes bytes(sums.size() * sizeof(double));
+  std::memcpy(bytes.data(), sums.data(), bytes.size());
+  const std::vector<Bytes> all = st.prm.comm.allgather(bytes);
+  std::vector<double> by_block(fields * st.slots.size());
+  for (int q = 0; q < dom.ranks; ++q)
+    for (std::size_t k = 0; k < dom.owned[q].size(); ++k)
+      std::memcpy(&by_block[fields * dom.owned[q][k]], all[q].data() + fields * sizeof(double) * k,
+                  fields * sizeof(double));
+  SumTotals out;
+  for (std::size_t b = 0; b < st.slots.size(); ++b) {
+    const double* t = &by_block[fields * b];
+    out.mass += t[0];
+    for (int k = 0; k < 3; ++k) out.momentum[k] += t[1 + k];
+    out.kinetic += t[4];
+    out.thermal += t[5];
+    out.momentum_scale += t[6];
+  }
+  return out;
 }
 
 // Every block's slot from its owner (the collect node and the host read them all).

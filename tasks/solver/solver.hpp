@@ -134,46 +134,7 @@ template <class S> class Solver final : public HydroSolver {
 
   Checkpoint save() const override { return save_checkpoint(st_); }
 
-  SumTotals totals() const override {
-    const Domain& dom = st_.domain;
-    constexpr int fields = 7;  // mass, 3 momenta, kinetic, thermal, sum m|v|
-    const std::vector<int>& mine = dom.owned[dom.rank];
-    std::vector<double> sums(fields * mine.size(), 0.0);
-    const double* u = tasks::field(st_, "u", derived_).data[0];  // stored, or derived by the scheme
-    for (std::size_t k = 0; k < mine.size(); ++k) {
-      const Range r = st_.block_range(mine[k]);
-      double* t = &sums[fields * k];
-      for (std::uint32_t i = r.begin; i < r.end; ++i) {
-        const double m = st_.p.m[i];
-        double v2 = 0;
-        for (int d = 0; d < D; ++d) {
-          t[1 + d] += m * st_.p.v[d][i];
-          v2 += st_.p.v[d][i] * st_.p.v[d][i];
-        }
-        t[0] += m;
-        t[4] += 0.5 * m * v2;
-        t[5] += m * u[i];
-        t[6] += m * std::sqrt(v2);
-      }
-    }
-    Bytes bytes(sums.size() * sizeof(double));
-    std::memcpy(bytes.data(), sums.data(), bytes.size());
-    const std::vector<Bytes> all = st_.prm.comm.allgather(bytes);
-    std::vector<double> by_block(fields * st_.slots.size());
-    for (int q = 0; q < dom.ranks; ++q)
-      for (std::size_t k = 0; k < dom.owned[q].size(); ++k)
-        std::memcpy(&by_block[fields * dom.owned[q][k]], all[q].data() + fields * sizeof(double) * k, fields * sizeof(double));
-    SumTotals out;
-    for (std::size_t b = 0; b < st_.slots.size(); ++b) {
-      const double* t = &by_block[fields * b];
-      out.mass += t[0];
-      for (int d = 0; d < 3; ++d) out.momentum[d] += t[1 + d];
-      out.kinetic += t[4];
-      out.thermal += t[5];
-      out.momentum_scale += t[6];
-    }
-    return out;
-  }
+  SumTotals totals() const override { return block_totals(st_, tasks::field(st_, "u", derived_).data[0]); }
 
   void synchronise() override {
     if (synchronised_) return;
@@ -298,7 +259,7 @@ template <class S> class Solver final : public HydroSolver {
         body = [this](int b) { if (st_.domain.mine[b]) ghost(b); };
       else if (loop.shape == pairs)
         body = [this, k](int t) {
-          if (task_active(t) && task_mine(t))
+          if (task_active(t) && !pair_task(t).pairs.empty())
             st_.scheme.run_pairs(k, *st_.grid, st_.bounds, pair_task(t), st_.limiter(), share_pieces);
         };
       else if constexpr (requires(Range r) { st_.scheme.run_block(k, r); })
@@ -318,30 +279,13 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   // A pair task as this rank runs it: across ranks, without its cell pairs that touch no cell of
-  // this rank's blocks (they would only update halo copies). A particle's terms keep their order.
+  // this rank's blocks (they would only update halo copies; a task left without pairs is not
+  // this rank's). A particle's terms keep their order.
   const PairTask<D>& pair_task(int t) const {
     return st_.domain.alone() ? st_.grid->pair_tasks()[t] : local_tasks_[t];
   }
 
-  void localise_tasks() {
-    local_tasks_.clear();
-    if (st_.domain.alone()) return;
-    std::vector<std::uint8_t> mine_cell(st_.grid->num_cells(), 0);
-    for (int b = 0; b < st_.grid->num_blocks(); ++b)
-      if (st_.domain.mine[b])
-        for (int c = st_.grid->block_first_cell(b); c < st_.grid->block_first_cell(b + 1); ++c) mine_cell[c] = 1;
-    for (const PairTask<D>& t : st_.grid->pair_tasks()) {
-      PairTask<D>& local = local_tasks_.emplace_back(PairTask<D>{t.owner, t.touched, {}});
-      for (const CellPair<D>& cp : t.pairs)
-        if (mine_cell[cp.ci] || mine_cell[cp.cj]) local.pairs.push_back(cp);
-    }
-  }
-
-  bool task_mine(int t) const {
-    for (int b : st_.grid->pair_tasks()[t].touched)
-      if (st_.domain.mine[b]) return true;
-    return false;
-  }
+  void localise_tasks() { local_tasks_ = local_pair_tasks(st_); }
 
   // One fire; across ranks, a block that reports a problem brings every particle to every rank,
   // so that the diagnostic names its values wherever it is written.
@@ -369,7 +313,7 @@ template <class S> class Solver final : public HydroSolver {
   }
 
   void density(int t) {
-    if (!task_active(t) || !task_mine(t)) return;
+    if (!task_active(t) || pair_task(t).pairs.empty()) return;
     const PairTask<D>& task = pair_task(t);
     // With one shared step every particle is active: the loops with time bins serve both (one
     // instantiation less of every loop, which halves their compile time).

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include <sphtask/communicator.hpp>
 #include <sphtask/export.hpp>
 #include <sphtask/version.hpp>
 
@@ -259,53 +260,6 @@ struct RunObserver {
 SPHTASK_API bool may_change_on_restart(std::string_view key);
 // The "Section:key" parameters whose values differ between two scenes.
 SPHTASK_API std::vector<std::string> changed_parameters(const Scene& a, const Scene& b);
-
-// The MPI processes (ranks) that run one simulation together, without mpi.h: the communicator
-// as its Fortran handle, MPI_Comm_c2f(comm), which every MPI library makes an int. The default
-// is this process alone. Results do not depend on the number of ranks (the same bits).
-class SPHTASK_API Communicator {
- public:
-  Communicator() = default;
-  // Throws input_error if this sphtask was built without MPI or MPI is not initialised.
-  static Communicator from_fortran(int handle);
-  static bool mpi_available();  // whether this sphtask was built with MPI
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-  int fortran_handle() const { return handle_; }
-
- private:
-  int handle_ = -1, rank_ = 0, size_ = 1;
-};
-
-// MPI for a program that may be started by mpirun: initialises MPI (MPI_THREAD_SERIALIZED) if
-// this process was (OpenMPI's, MPICH's or a PMI launcher's environment says so), and finalises it.
-// Create one at the start of main, before any Engine.
-class SPHTASK_API MpiSession {
- public:
-  MpiSession();
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-  // MPI_COMM_WORLD if MPI was initialised here, else this process alone.
-  Communicator world() const;
-  // Ends every rank with this exit code (MPI_Abort); alone: exits.
-  [[noreturn]] void abort(int code) const;
-  // For a rank that fails: whether every rank fails within `seconds` (then all see the same
-  // failure, and rank 0 alone need report it); else this rank's failure is its own.
-  bool all_fail_together(double seconds) const;
-
- private:
-  bool initialised_ = false;
-};
-
-// What this rank sent to others and how long it spent in communication calls.
-struct CommunicationStats {
-  int rank = 0, ranks = 1;
-  std::uint64_t bytes = 0, messages = 0;
-  double seconds = 0;
-  int repartitions = 0;     // partitions of a grid after its first (DomainDecomposition:trigger)
-  bool metis = false;       // partitioned by METIS (else contiguous runs of blocks)
-};
 
 // Across ranks (a Communicator of several), every rank makes the same calls in the same order:
 // construction, step(), run(), and the reads of the whole state (field(), totals(),
