@@ -83,15 +83,18 @@ Domain make_domain(std::vector<int> owner, const std::vector<std::vector<int>>& 
     d.owned[d.owner[b]].push_back(static_cast<int>(b));
     if (d.owner[b] == rank) d.mine[b] = d.kept[b] = 1;
   }
-  // Rank q's halo holds block b of another rank when b is next to one of q's blocks. Send lists
-  // and receive lists are both in block order, so both sides pack and unpack alike.
-  std::vector<std::vector<std::uint8_t>> in_halo(ranks, std::vector<std::uint8_t>(n, 0));
-  for (std::size_t b = 0; b < n; ++b)
-    for (int c : neighbours[b])
-      if (d.owner[c] != d.owner[b]) in_halo[d.owner[b]][c] = 1;
-  for (int q = 0; q < ranks; ++q)
-    for (std::size_t b = 0; b < n; ++b) {
-      if (!in_halo[q][b]) continue;
+  // Rank q keeps block b when q owns b or a block next to it; b is in q's halo when q keeps it and
+  // does not own it. Send lists and receive lists are both in block order, so both sides pack and
+  // unpack alike.
+  d.keepers.assign(n, {});
+  for (std::size_t b = 0; b < n; ++b) {
+    std::vector<int>& k = d.keepers[b];
+    k.push_back(d.owner[b]);
+    for (int c : neighbours[b]) k.push_back(d.owner[c]);
+    std::sort(k.begin(), k.end());
+    k.erase(std::unique(k.begin(), k.end()), k.end());
+    for (int q : k) {
+      if (q == d.owner[b]) continue;
       if (d.owner[b] == rank) d.send[q].push_back(static_cast<int>(b));
       if (q == rank) {
         d.recv[d.owner[b]].push_back(static_cast<int>(b));
@@ -99,6 +102,7 @@ Domain make_domain(std::vector<int> owner, const std::vector<std::vector<int>>& 
         ++d.halo_blocks;
       }
     }
+  }
   return d;
 }
 

@@ -23,6 +23,7 @@ struct Domain {
   std::vector<std::vector<int>> owned;   // per rank: the blocks it owns, in order
   std::vector<std::vector<int>> send;    // per rank q: blocks owned here in q's halo, in order
   std::vector<std::vector<int>> recv;    // per rank q: blocks of q in this rank's halo, in order
+  std::vector<std::vector<int>> keepers; // per block: the ranks that keep it (own it or a block next to it), ascending
   std::uint64_t halo_blocks = 0;         // blocks in this rank's halo
 
   bool alone() const { return ranks == 1; }

@@ -34,39 +34,44 @@ template <class S> std::size_t particle_record_bytes(SolverState<S>& st) {
   return bytes;
 }
 
-// Every field of the particles of `blocks`, block after block.
-template <class S> Bytes pack_blocks(SolverState<S>& st, std::span<const int> blocks) {
-  std::size_t n = 0;
-  for (int b : blocks) n += st.grid->block_end(b) - st.grid->block_begin(b);
-  Bytes out(n * particle_record_bytes(st));
-  std::byte* at = out.data();
+// The given columns (and the integer fields, if asked) of the particles of `blocks`, block after block.
+template <class S>
+Bytes pack_blocks(SolverState<S>& st, std::span<const int> blocks, const std::vector<Column*>& columns, bool integers) {
+  Bytes out;
   auto put = [&](const auto& col, Range r) {
-    const std::size_t bytes = (r.end - r.begin) * sizeof(col[0]);
-    std::memcpy(at, col.data() + r.begin, bytes);
-    at += bytes;
+    const auto* from = reinterpret_cast<const std::byte*>(col.data() + r.begin);
+    out.insert(out.end(), from, from + (r.end - r.begin) * sizeof(col[0]));
   };
-  const std::vector<Column*> columns = st.p.columns();
   for (int b : blocks) {
     const Range r = st.block_range(b);
     for (const Column* c : columns) put(*c, r);
-    st.p.for_each_integer_field([&](std::string_view, const auto& col) { put(col, r); });
+    if (integers) st.p.for_each_integer_field([&](std::string_view, const auto& col) { put(col, r); });
   }
   return out;
 }
 
-template <class S> void unpack_blocks(SolverState<S>& st, std::span<const int> blocks, const Bytes& in) {
+template <class S>
+void unpack_blocks(SolverState<S>& st, std::span<const int> blocks, const std::vector<Column*>& columns, bool integers,
+                   const Bytes& in) {
   const std::byte* at = in.data();
   auto get = [&](auto& col, Range r) {
     const std::size_t bytes = (r.end - r.begin) * sizeof(col[0]);
     std::memcpy(col.data() + r.begin, at, bytes);
     at += bytes;
   };
-  const std::vector<Column*> columns = st.p.columns();
   for (int b : blocks) {
     const Range r = st.block_range(b);
     for (Column* c : columns) get(*c, r);
-    st.p.for_each_integer_field([&](std::string_view, auto& col) { get(col, r); });
+    if (integers) st.p.for_each_integer_field([&](std::string_view, auto& col) { get(col, r); });
   }
+}
+
+// The given columns of every rank's own blocks on every rank.
+template <class S> void gather_blocks(SolverState<S>& st, const std::vector<Column*>& columns, bool integers) {
+  const Domain& d = st.domain;
+  const std::vector<Bytes> all = st.prm.comm.allgather(pack_blocks(st, d.owned[d.rank], columns, integers));
+  for (int q = 0; q < d.ranks; ++q)
+    if (q != d.rank) unpack_blocks(st, d.owned[q], columns, integers, all[q]);
 }
 
 // Every field of the particles `which` (ascending), column after column, appended to out.
@@ -173,56 +178,18 @@ template <class S> void refresh_changed_halo(SolverState<S>& st) {
 
 // Every rank's owned blocks on every rank: afterwards each rank holds the whole current state.
 template <class S> void gather_everything(SolverState<S>& st) {
-  const Domain& d = st.domain;
-  if (d.alone()) return;
-  const std::vector<Bytes> all = st.prm.comm.allgather(pack_blocks(st, d.owned[d.rank]));
-  for (int q = 0; q < d.ranks; ++q)
-    if (q != d.rank) unpack_blocks(st, d.owned[q], all[q]);
+  if (st.domain.alone()) return;
+  gather_blocks(st, st.p.columns(), true);
   st.needed_before.assign(st.slots.size(), 0);  // every halo copy is current
 }
 
 // The positions of every rank's own blocks on every rank: all a sort reads (every rank sorts every
 // particle alike). 8 D bytes a particle, against the whole record's ~240.
 template <class S> void gather_positions(SolverState<S>& st) {
-  const Domain& d = st.domain;
-  if (d.alone()) return;
-  constexpr int D = SolverState<S>::D;
-  auto blocks_of = [&](int q) {
-    std::size_t n = 0;
-    for (int b : d.owned[q]) n += st.grid->block_end(b) - st.grid->block_begin(b);
-    return n;
-  };
-  Bytes mine(blocks_of(d.rank) * D * sizeof(double));
-  std::byte* at = mine.data();
-  for (int b : d.owned[d.rank])
-    for (int k = 0; k < D; ++k) {
-      const Range r = st.block_range(b);
-      std::memcpy(at, st.p.x[k].data() + r.begin, (r.end - r.begin) * sizeof(double));
-      at += (r.end - r.begin) * sizeof(double);
-    }
-  const std::vector<Bytes> all = st.prm.comm.allgather(mine);
-  for (int q = 0; q < d.ranks; ++q) {
-    if (q == d.rank) continue;
-    const std::byte* from = all[q].data();
-    for (int b : d.owned[q])
-      for (int k = 0; k < D; ++k) {
-        const Range r = st.block_range(b);
-        std::memcpy(st.p.x[k].data() + r.begin, from, (r.end - r.begin) * sizeof(double));
-        from += (r.end - r.begin) * sizeof(double);
-      }
-  }
-}
-
-// The ranks that keep each block: its owner and the owners of the blocks next to it, ascending.
-inline std::vector<std::vector<int>> block_keepers(const Domain& d, const std::vector<std::vector<int>>& neighbours) {
-  std::vector<std::vector<int>> out(d.owner.size());
-  for (std::size_t b = 0; b < out.size(); ++b) {
-    out[b].push_back(d.owner[b]);
-    for (int c : neighbours[b]) out[b].push_back(d.owner[c]);
-    std::sort(out[b].begin(), out[b].end());
-    out[b].erase(std::unique(out[b].begin(), out[b].end()), out[b].end());
-  }
-  return out;
+  if (st.domain.alone()) return;
+  std::vector<Column*> x;
+  for (int k = 0; k < SolverState<S>::D; ++k) x.push_back(&st.p.x[k]);
+  gather_blocks(st, x, false);
 }
 
 // Where the particles were before a sort: each one's block, each block's owner and keepers.
@@ -240,7 +207,7 @@ template <class S> BeforeSort before_sort(const SolverState<S>& st) {
   for (int b = 0; b < st.grid->num_blocks(); ++b)
     for (std::uint32_t i = st.grid->block_begin(b); i < st.grid->block_end(b); ++i) w.block[i] = static_cast<std::uint32_t>(b);
   w.owner = st.domain.owner;
-  w.keepers = block_keepers(st.domain, st.neighbours);
+  w.keepers = st.domain.keepers;
   return w;
 }
 
@@ -253,9 +220,8 @@ template <class S> void take_over(SolverState<S>& st, const BeforeSort& was, con
   const Domain& d = st.domain;
   if (d.alone()) return;
   std::vector<std::vector<std::uint32_t>> out(d.ranks), in(d.ranks);
-  const std::vector<std::vector<int>> keepers = block_keepers(d, st.neighbours);
   for (int b = 0; b < st.grid->num_blocks(); ++b) {
-    const std::vector<int>& now = keepers[b];
+    const std::vector<int>& now = d.keepers[b];
     for (std::uint32_t k = st.grid->block_begin(b); k < st.grid->block_end(b); ++k) {
       const std::uint32_t old_block = was.block[order[k]];
       const int from = was.owner[old_block];

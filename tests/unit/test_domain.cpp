@@ -65,6 +65,7 @@ void check_partition(const CellGrid<3>& grid, const std::vector<double>& weights
       bool near = owner[b] == r;
       for (int n : neighbours[b]) near = near || owner[n] == r;
       CHECK(d[r].kept[b] == near);
+      CHECK(std::binary_search(d[0].keepers[b].begin(), d[0].keepers[b].end(), r) == near);  // the same on every rank
       CHECK(d[r].mine[b] == (owner[b] == r));
     }
   }
