@@ -320,10 +320,12 @@ int run(const Options& o, sphtask::Engine& engine, const sphtask::Scene& scene, 
   const sphtask::CommunicationStats c = engine.communication();
   if (c.ranks > 1 && !o.quiet_rank) {
     const double steps = std::max<double>(1, static_cast<double>(engine.steps_in_run()));
+    const sphtask::MemoryStats m = engine.memory();
     fmt::print("rank {} of {}: sent {:.3f} MiB in {} messages ({:.1f} KiB and {:.1f} messages a step), {:.3f} s in "
-               "communication; blocks partitioned by {}, {} repartition(s)\n",
+               "communication; blocks partitioned by {}, {} repartition(s); particle arrays {:.1f} MiB, peak {:.1f} MiB\n",
                c.rank, c.ranks, c.bytes / 1048576.0, c.messages, c.bytes / 1024.0 / steps, c.messages / steps, c.seconds,
-               c.metis ? "METIS" : "runs of blocks", c.repartitions);
+               c.metis ? "METIS" : "runs of blocks", c.repartitions, m.particle_bytes / 1048576.0,
+               m.peak_rss_bytes / 1048576.0);
   }
   return ok;
 }

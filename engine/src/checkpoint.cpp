@@ -17,7 +17,7 @@ namespace sphtask {
 
 void Engine::write_checkpoint(const std::string& path, const RunPlan& plan) const {
   const EngineState& e = *impl_;
-  e.synchronise();
+  e.synchronise(false);
   if (!e.root()) return;  // one checkpoint of the whole state: it continues on any number of ranks
   tasks::Checkpoint state = e.solver->save();
   tasks::put_value(state, "engine/time", e.time);

@@ -56,7 +56,7 @@ void Engine::run_until(double t_end, const std::function<void(const StepInfo&)>&
 }
 
 FieldView Engine::field(std::string_view name) const {
-  impl_->synchronise();
+  impl_->synchronise(true);
   try {
     tasks::FieldColumns f;
     impl_->arena.execute([&] { f = impl_->solver->field(name); });  // a derived field is computed in parallel
@@ -67,7 +67,7 @@ FieldView Engine::field(std::string_view name) const {
 }
 
 std::span<const std::int64_t> Engine::ids() const {
-  impl_->synchronise();
+  impl_->synchronise(true);
   return impl_->solver->ids();
 }
 

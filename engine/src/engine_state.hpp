@@ -119,12 +119,12 @@ struct EngineState {
 
   bool root() const { return comm.rank() == 0; }
 
-  // Every rank's particles on every rank (collective; nothing to do alone or twice in a step).
-  void synchronise() const { solver->synchronise(); }
+  // Every particle on rank 0 or on every rank (collective; nothing to do alone or twice in a step).
+  void synchronise(bool everywhere) const { solver->synchronise(everywhere); }
 
   // Collective; rank 0 writes.
   void write_snapshot(const std::string& path) const {
-    synchronise();
+    synchronise(false);
     if (root()) detail::write_snapshot(path, {*solver, scene(), dimension, box, time});
   }
 };

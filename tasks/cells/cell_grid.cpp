@@ -218,6 +218,43 @@ template <int D> std::pair<int, std::uint64_t> CellGrid<D>::locate(const std::ar
   return {cell_id(c), path};
 }
 
+template <int D> std::pair<int, std::uint64_t> CellGrid<D>::wrap_and_locate(Vector3& x, std::size_t i) const {
+  std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
+  if (region_.periodic)
+    for (int d = 0; d < D; ++d) {
+      // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
+      const double L = region_.size[d];
+      double& xd = x[d][i];
+      xd -= L * std::floor(xd / L);
+      if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
+      xi[d] = xd;
+    }
+  return locate(xi);
+}
+
+template <int D> int CellGrid<D>::block_of_cell(int c) const {
+  return static_cast<int>(std::upper_bound(block_first_cell_.begin(), block_first_cell_.end(), c) -
+                          block_first_cell_.begin()) - 1;
+}
+
+template <int D> std::vector<std::uint32_t> CellGrid<D>::keep_cells(const std::vector<std::uint8_t>& keep) {
+  std::vector<std::uint32_t> kept, start(cell_start_.size());
+  for (int c = 0; c < num_cells(); ++c) {
+    const std::uint32_t first = cell_start_[c], at = static_cast<std::uint32_t>(kept.size());
+    start[c] = at;
+    for (std::uint32_t k = root_[c]; k < root_[c + 1]; ++k) {
+      TreeNode& t = nodes_[k];
+      t.begin = keep[c] ? t.begin - first + at : at;
+      t.end = keep[c] ? t.end - first + at : at;
+    }
+    if (keep[c])
+      for (std::uint32_t i = first; i < cell_start_[c + 1]; ++i) kept.push_back(i);
+  }
+  start.back() = static_cast<std::uint32_t>(kept.size());
+  cell_start_.swap(start);
+  return kept;
+}
+
 template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) {
   const std::size_t n = x[0].size();
   const int cells = num_cells();
@@ -226,17 +263,7 @@ template <int D> std::vector<std::uint32_t> CellGrid<D>::sort_order(Vector3& x) 
   cell_start_.assign(cells + 1, 0);
   // Each particle on its own (in parallel: the same result for any thread count), then the counts.
   parallel_loop(n, 4096, [&](std::size_t i) {
-    std::array<double, 3> xi{x[0][i], x[1][i], x[2][i]};
-    if (region_.periodic)
-      for (int d = 0; d < D; ++d) {
-        // Drifts do not wrap (a particle stays with its cell until the next sort); wrap here.
-        const double L = region_.size[d];
-        double& xd = x[d][i];
-        xd -= L * std::floor(xd / L);
-        if (xd >= L) xd = 0;  // x slightly below 0 can round up to exactly the box size
-        xi[d] = xd;
-      }
-    const auto [c, p] = locate(xi);
+    const auto [c, p] = wrap_and_locate(x, i);
     cell[i] = static_cast<std::uint32_t>(c);
     path[i] = p;
   });

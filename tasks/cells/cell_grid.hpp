@@ -103,6 +103,14 @@ template <int D> class CellGrid {
 
   // The cell of a position inside the box, and its Morton path inside the cell (cell_tree.hpp).
   std::pair<int, std::uint64_t> locate(const std::array<double, 3>& x) const;
+  // The same for particle i, wrapped into a periodic box first (as sort_order() wraps it).
+  std::pair<int, std::uint64_t> wrap_and_locate(Vector3& x, std::size_t i) const;
+  int block_of_cell(int c) const;
+
+  // Across ranks, after a sort of every particle: only the particles of the cells with keep[c]
+  // stay (the others' ranges and tree nodes become empty; the nodes keep their numbers, so their
+  // bounds stay valid). Returns the positions kept, in order, for the store's permute().
+  std::vector<std::uint32_t> keep_cells(const std::vector<std::uint8_t>& keep);
 
  private:
   int cell_id(const std::array<int, D>& c) const;

@@ -1,8 +1,10 @@
 // The ranks of a run over MPI (comm.hpp). Without SPHTASK_MPI only the lone process exists.
 #include "tasks/comm/comm.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -210,5 +212,33 @@ bool Comm::any(bool mine) const { return mine; }
 void Comm::abort(int code) const { std::exit(code); }
 
 #endif
+
+// Over allgather, so both builds share them (a few values, a few times a run).
+std::vector<double> Comm::minimum(std::vector<double> mine) const {
+  if (alone()) return mine;
+  Bytes bytes(mine.size() * sizeof(double));
+  std::memcpy(bytes.data(), mine.data(), bytes.size());
+  for (const Bytes& theirs : allgather(bytes))
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      double v;
+      std::memcpy(&v, theirs.data() + k * sizeof(double), sizeof(double));
+      mine[k] = std::min(mine[k], v);
+    }
+  return mine;
+}
+
+std::vector<std::int64_t> Comm::sum(std::vector<std::int64_t> mine) const {
+  if (alone()) return mine;
+  Bytes bytes(mine.size() * sizeof(std::int64_t));
+  std::memcpy(bytes.data(), mine.data(), bytes.size());
+  std::vector<std::int64_t> out(mine.size(), 0);
+  for (const Bytes& theirs : allgather(bytes))
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      std::int64_t v;
+      std::memcpy(&v, theirs.data() + k * sizeof(std::int64_t), sizeof(std::int64_t));
+      out[k] += v;
+    }
+  return out;
+}
 
 }  // namespace sphtask::tasks

@@ -9,11 +9,24 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace sphtask::tasks {
 
-using Bytes = std::vector<std::byte>;
+// An allocator whose resize() leaves new bytes uninitialised: every buffer is written before it is
+// read, and zeroing the halo exchanges' buffers was a tenth of a step at 4 ranks.
+template <class T> struct UninitialisedAllocator : std::allocator<T> {
+  template <class U> struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U> UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... A> void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
+};
+using Bytes = std::vector<std::byte, UninitialisedAllocator<std::byte>>;
 
 // What this rank sent, for the per-rank figures (messages of the halo exchanges and gathers).
 struct CommCounters {
@@ -54,6 +67,10 @@ class Comm {
   void broadcast(Bytes& data, int root) const;
   // Whether any rank says true (the step's stop and checkpoint decisions).
   bool any(bool mine) const;
+  // Each entry's least value over the ranks (exact: a comparison, whatever the order).
+  std::vector<double> minimum(std::vector<double> mine) const;
+  // Each entry's sum over the ranks (integers: exact).
+  std::vector<std::int64_t> sum(std::vector<std::int64_t> mine) const;
   // Ends every rank of the run with this exit code (MPI_Abort).
   [[noreturn]] void abort(int code) const;
   // Called by a rank that fails: whether every rank of MPI_COMM_WORLD called it within `seconds`

@@ -52,7 +52,9 @@ std::string checkpoint_signature(const HydroParams& params);
 // of these parameters.
 void check_checkpoint_header(const Checkpoint& s, const HydroParams& params);
 
-template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
+// ranges: the cells' particle ranges of one rank holding every particle, where st's grid is a
+// rank's (across ranks); otherwise the grid's.
+template <class S> Checkpoint save_checkpoint(const SolverState<S>& st, const std::vector<std::uint32_t>* ranges = nullptr) {
   Checkpoint out;
   put_value(out, "solver/format", checkpoint_format);
   put_text(out, "solver/signature", checkpoint_signature(st.prm));
@@ -77,7 +79,7 @@ template <class S> Checkpoint save_checkpoint(const SolverState<S>& st) {
   put_value(out, "solver/grid/cell_width", st.grid->requested_width());
   put_value(out, "solver/grid/block_particles", st.grid->particles_per_block());
   put_value(out, "solver/grid/particles", static_cast<std::uint64_t>(st.grid->particle_count()));
-  put(out, "solver/cell_ranges", st.grid->ranges());
+  put(out, "solver/cell_ranges", ranges ? *ranges : st.grid->ranges());
   for_each_slot_field([&](const char* name, auto get) {
     using T = std::remove_cvref_t<decltype(get(st.slots.front()))>;
     std::vector<T> column;

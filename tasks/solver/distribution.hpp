@@ -1,18 +1,18 @@
 #pragma once
-// The solver across ranks (comm/domain.hpp): each rank keeps every particle, in the same order on
-// every rank, and keeps current its own blocks and its halo. Particles are never split: ranks share
-// the sorting, the grid and every decision between fires, which read only data all ranks hold (the
-// blocks' slots) or come after a gather of everything. A rank's particles get exactly the sums they
-// get on one rank, since its pair tasks are the same tasks, chained in the same order, over the
-// same inputs: the results are the same bits for any number of ranks.
+// The solver across ranks (comm/domain.hpp). Before its first sort every rank holds every
+// particle; from then on ("spread", redistribution.hpp) a rank holds only its own blocks and their
+// halo, block after block in the order one rank holding everything would hold them, and keeps
+// them current. Ranks share the grid and every decision between fires, which read only data all
+// ranks hold (the blocks' slots) or values reduced over the ranks. A rank's particles get exactly
+// the sums they get on one rank, since its pair tasks are the same tasks, chained in the same
+// order, over the same inputs: the results are the same bits for any number of ranks.
 //
 // What moves, and when (tasks/README.md, "Across ranks"), always every field of a particle:
 //   before a fire      the halo particles the last fire updated or woke
 //   after the ghost    the active halo particles (h, rho, the force inputs)
 //   before collect     every block's slot (the next step's end, the reports), to every rank
-//   before a sort      the above, and every position to every rank (all ranks sort alike); after
-//                      it, the particles a rank keeps now and did not keep before, from their owner
-//   before an output, a checkpoint or a diagnostic: every owned block to every rank
+//   at a sort          each rank's own particles, to the ranks that keep their new blocks
+//   for an output, a checkpoint or a diagnostic: every particle to every rank (gather_whole)
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -27,79 +27,92 @@
 
 namespace sphtask::tasks {
 
-// Bytes per particle of every allocated field (the same on every rank).
+// The double columns a record carries: across ranks those allocated when the particles were
+// spread (held), since a rank left without particles cannot tell them from the optional fields
+// this run does not use.
+template <class Store> std::vector<Column*> held_columns(Store& p, const std::vector<std::uint8_t>& held) {
+  if (held.empty()) return p.columns();
+  std::vector<Column*> out;
+  std::size_t k = 0;
+  p.for_each_field([&](const FieldInfo&, std::span<Column* const> cols) {
+    for (Column* c : cols)
+      if (held[k++]) out.push_back(c);
+  });
+  return out;
+}
+
+// Which double columns are allocated, to fix the records' layout before a rank may run empty.
+template <class Store> std::vector<std::uint8_t> allocated_columns(const Store& p) {
+  std::vector<std::uint8_t> held;
+  p.for_each_field([&](const FieldInfo&, std::span<const Column* const> cols) {
+    for (const Column* c : cols) held.push_back(!c->empty());
+  });
+  return held;
+}
+
+// Bytes per particle of every held field (the same on every rank).
 template <class S> std::size_t particle_record_bytes(SolverState<S>& st) {
-  std::size_t bytes = 8 * st.p.columns().size();
+  std::size_t bytes = 8 * held_columns(st.p, st.held).size();
   st.p.for_each_integer_field([&](std::string_view, auto& col) { bytes += sizeof(col[0]); });
   return bytes;
 }
 
-// The given columns (and the integer fields, if asked) of the particles of `blocks`, block after block.
-template <class S>
-Bytes pack_blocks(SolverState<S>& st, std::span<const int> blocks, const std::vector<Column*>& columns, bool integers) {
-  Bytes out;
-  auto put = [&](const auto& col, Range r) {
-    const auto* from = reinterpret_cast<const std::byte*>(col.data() + r.begin);
-    out.insert(out.end(), from, from + (r.end - r.begin) * sizeof(col[0]));
-  };
-  for (int b : blocks) {
-    const Range r = st.block_range(b);
-    for (const Column* c : columns) put(*c, r);
-    if (integers) st.p.for_each_integer_field([&](std::string_view, const auto& col) { put(col, r); });
-  }
-  return out;
-}
-
-template <class S>
-void unpack_blocks(SolverState<S>& st, std::span<const int> blocks, const std::vector<Column*>& columns, bool integers,
-                   const Bytes& in) {
-  const std::byte* at = in.data();
-  auto get = [&](auto& col, Range r) {
-    const std::size_t bytes = (r.end - r.begin) * sizeof(col[0]);
-    std::memcpy(col.data() + r.begin, at, bytes);
-    at += bytes;
-  };
-  for (int b : blocks) {
-    const Range r = st.block_range(b);
-    for (Column* c : columns) get(*c, r);
-    if (integers) st.p.for_each_integer_field([&](std::string_view, auto& col) { get(col, r); });
-  }
-}
-
-// The given columns of every rank's own blocks on every rank.
-template <class S> void gather_blocks(SolverState<S>& st, const std::vector<Column*>& columns, bool integers) {
-  const Domain& d = st.domain;
-  const std::vector<Bytes> all = st.prm.comm.allgather(pack_blocks(st, d.owned[d.rank], columns, integers));
-  for (int q = 0; q < d.ranks; ++q)
-    if (q != d.rank) unpack_blocks(st, d.owned[q], columns, integers, all[q]);
-}
-
-// Every field of the particles `which` (ascending), column after column, appended to out.
-template <class S> void pack_records(SolverState<S>& st, std::span<const std::uint32_t> which, Bytes& out) {
+// Every field of the particles `which` (ascending) of store p, column after column, appended to out.
+template <class Store>
+void pack_records(Store& p, const std::vector<Column*>& columns, std::span<const std::uint32_t> which, Bytes& out) {
   std::size_t at = out.size();
-  out.resize(at + which.size() * particle_record_bytes(st));
+  std::size_t record = 8 * columns.size();
+  p.for_each_integer_field([&](std::string_view, const auto& col) { record += sizeof(col[0]); });
+  out.resize(at + which.size() * record);
   auto put = [&](const auto& col) {
     for (std::uint32_t k : which) {
       std::memcpy(out.data() + at, &col[k], sizeof(col[k]));
       at += sizeof(col[k]);
     }
   };
-  for (const Column* c : st.p.columns()) put(*c);
-  st.p.for_each_integer_field([&](std::string_view, const auto& col) { put(col); });
+  for (const Column* c : columns) put(*c);
+  p.for_each_integer_field([&](std::string_view, const auto& col) { put(col); });
+}
+template <class S> void pack_records(SolverState<S>& st, std::span<const std::uint32_t> which, Bytes& out) {
+  pack_records(st.p, held_columns(st.p, st.held), which, out);
 }
 
 // The inverse of pack_records, from in at offset `at`; returns the offset after.
-template <class S>
-std::size_t unpack_records(SolverState<S>& st, std::span<const std::uint32_t> which, const Bytes& in, std::size_t at) {
+template <class Store>
+std::size_t unpack_records(Store& p, const std::vector<Column*>& columns, std::span<const std::uint32_t> which,
+                           const Bytes& in, std::size_t at) {
   auto get = [&](auto& col) {
     for (std::uint32_t k : which) {
       std::memcpy(&col[k], in.data() + at, sizeof(col[k]));
       at += sizeof(col[k]);
     }
   };
-  for (Column* c : st.p.columns()) get(*c);
-  st.p.for_each_integer_field([&](std::string_view, auto& col) { get(col); });
+  for (Column* c : columns) get(*c);
+  p.for_each_integer_field([&](std::string_view, auto& col) { get(col); });
   return at;
+}
+template <class S>
+std::size_t unpack_records(SolverState<S>& st, std::span<const std::uint32_t> which, const Bytes& in, std::size_t at) {
+  return unpack_records(st.p, held_columns(st.p, st.held), which, in, at);
+}
+
+// Every held field of store p made n long, its values to be overwritten (fresh storage: a rank's
+// store shrinks when its blocks do).
+template <class Store> void renew_held(Store& p, const std::vector<std::uint8_t>& held, std::size_t n) {
+  for (Column* c : held_columns(p, held)) Column(n).swap(*c);
+  p.for_each_integer_field([&](std::string_view, auto& col) { std::remove_reference_t<decltype(col)>(n).swap(col); });
+}
+
+// Storage no larger than the fields (after a permutation that kept some particles).
+template <class Store> void fit_held(Store& p, const std::vector<std::uint8_t>& held) {
+  for (Column* c : held_columns(p, held)) c->shrink_to_fit();
+  p.for_each_integer_field([&](std::string_view, auto& col) { col.shrink_to_fit(); });
+}
+
+inline std::vector<std::uint32_t> index_range(std::size_t begin, std::size_t end) {
+  std::vector<std::uint32_t> out(end - begin);
+  std::iota(out.begin(), out.end(), static_cast<std::uint32_t>(begin));
+  return out;
 }
 
 // After the ghost: the particles it changed in the halo, the active ones of active blocks (h, rho,
@@ -116,7 +129,7 @@ template <class S> void refresh_active_halo(SolverState<S>& st) {
           if (st.p.active[i]) out.push_back(i);
     return out;
   };
-  std::vector<Bytes> send(d.ranks), recv(d.ranks);
+  auto [send, recv] = st.buffers();
   std::vector<std::vector<std::uint32_t>> incoming(d.ranks);
   for (int q = 0; q < d.ranks; ++q) {
     if (q == d.rank) continue;
@@ -144,7 +157,7 @@ template <class S> void refresh_changed_halo(SolverState<S>& st) {
   const Domain& d = st.domain;
   if (d.alone()) return;
   const auto& p = st.p;
-  std::vector<Bytes> send(d.ranks), recv(d.ranks);
+  auto [send, recv] = st.buffers();
   std::vector<std::uint8_t> to(d.ranks, 0), from(d.ranks, 0);
   for (int q = 0; q < d.ranks; ++q) {
     if (q == d.rank) continue;
@@ -176,72 +189,89 @@ template <class S> void refresh_changed_halo(SolverState<S>& st) {
   std::fill(st.needed_before.begin(), st.needed_before.end(), 0);  // every halo copy is current
 }
 
-// Every rank's owned blocks on every rank: afterwards each rank holds the whole current state.
-template <class S> void gather_everything(SolverState<S>& st) {
-  if (st.domain.alone()) return;
-  gather_blocks(st, st.p.columns(), true);
-  st.needed_before.assign(st.slots.size(), 0);  // every halo copy is current
+// Every rank's buffer, in rank order, on rank 0 (and empty elsewhere) or on every rank. To rank 0
+// one message from each rank (an MPI_Gatherv would have to fit every rank's in one count).
+inline std::vector<Bytes> collect(const Comm& comm, Bytes mine, bool everywhere) {
+  if (everywhere) return comm.allgather(mine);
+  const int R = comm.size();
+  std::vector<Bytes> send(R), recv(R);
+  std::vector<std::uint8_t> to(R, 0), from(R, comm.rank() == 0);
+  from[0] = 0;
+  if (comm.rank() != 0) {
+    send[0] = std::move(mine);
+    to[0] = 1;
+  }
+  comm.exchange_unsized(send, recv, to, from);
+  if (comm.rank() == 0) recv[0] = std::move(mine);
+  return recv;
 }
 
-// The positions of every rank's own blocks on every rank: all a sort reads (every rank sorts every
-// particle alike). 8 D bytes a particle, against the whole record's ~240.
-template <class S> void gather_positions(SolverState<S>& st) {
-  if (st.domain.alone()) return;
-  std::vector<Column*> x;
-  for (int k = 0; k < SolverState<S>::D; ++k) x.push_back(&st.p.x[k]);
-  gather_blocks(st, x, false);
-}
-
-// Where the particles were before a sort: each one's block, each block's owner and keepers.
-struct BeforeSort {
-  std::vector<std::uint32_t> block;   // per particle
-  std::vector<int> owner;             // per block
-  std::vector<std::vector<int>> keepers;
-  bool empty() const { return block.empty(); }
-};
-
-template <class S> BeforeSort before_sort(const SolverState<S>& st) {
-  BeforeSort w;
-  if (st.domain.alone()) return w;
-  w.block.resize(st.p.size());
-  for (int b = 0; b < st.grid->num_blocks(); ++b)
-    for (std::uint32_t i = st.grid->block_begin(b); i < st.grid->block_end(b); ++i) w.block[i] = static_cast<std::uint32_t>(b);
-  w.owner = st.domain.owner;
-  w.keepers = st.domain.keepers;
-  return w;
-}
-
-// After a sort with permutation `order` (new position k holds old position order[k]), or a new
-// partition: every rank's kept blocks (its own and its halo) made current. Before the sort every
-// rank kept its blocks current (refresh_changed_halo() and the same predictions), and every rank
-// has every position; so a particle goes from its owner to the ranks that keep its block now and
-// did not keep its block before. Both sides list them in ascending order: no indices are sent.
-template <class S> void take_over(SolverState<S>& st, const BeforeSort& was, const std::vector<std::uint32_t>& order) {
+// What one rank holding every particle would hold: every particle, block after block from its
+// owner, in `whole` (a store with the fields of st.p); and its cells' particle ranges and trees
+// as CellGrid::ranges() gives them (a checkpoint saves them). On rank 0, or on every rank if
+// `everywhere` (collective); returns whether this rank got them.
+template <class S>
+bool gather_whole(SolverState<S>& st, typename S::Store& whole, std::vector<std::uint32_t>& ranges, bool everywhere) {
   const Domain& d = st.domain;
-  if (d.alone()) return;
-  std::vector<std::vector<std::uint32_t>> out(d.ranks), in(d.ranks);
-  for (int b = 0; b < st.grid->num_blocks(); ++b) {
-    const std::vector<int>& now = d.keepers[b];
-    for (std::uint32_t k = st.grid->block_begin(b); k < st.grid->block_end(b); ++k) {
-      const std::uint32_t old_block = was.block[order[k]];
-      const int from = was.owner[old_block];
-      const std::vector<int>& before = was.keepers[old_block];
-      for (int q : now) {
-        if (q == from || std::binary_search(before.begin(), before.end(), q)) continue;
-        if (from == d.rank) out[q].push_back(k);
-        if (q == d.rank) in[from].push_back(k);
+  const CellGrid<SolverState<S>::D>& grid = *st.grid;
+  // Each cell of an own block: its particles' count, its nodes' count, then its nodes relative to
+  // the cell (particles from its first, children from its root).
+  std::vector<std::uint32_t> trees;
+  Bytes records;
+  for (int b : d.owned[d.rank]) {
+    pack_records(st, index_range(grid.block_begin(b), grid.block_end(b)), records);
+    for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
+      const std::uint32_t first = grid.cell_begin(c), root = grid.root(c), nodes = grid.root(c + 1) - root;
+      trees.insert(trees.end(), {grid.cell_end(c) - first, nodes});
+      for (std::uint32_t k = root; k < root + nodes; ++k) {
+        const TreeNode& t = grid.node(k);
+        trees.insert(trees.end(),
+                     {t.begin - first, t.end - first, t.children ? t.first_child - root : t.first_child, t.children});
       }
     }
   }
-  std::vector<Bytes> send(d.ranks), recv(d.ranks);
-  for (int q = 0; q < d.ranks; ++q) {
-    if (q == d.rank) continue;
-    pack_records(st, out[q], send[q]);
-    recv[q].resize(in[q].size() * particle_record_bytes(st));
+  Bytes tree_bytes(trees.size() * sizeof(std::uint32_t));
+  std::memcpy(tree_bytes.data(), trees.data(), tree_bytes.size());
+  const std::vector<Bytes> all_trees = collect(st.prm.comm, std::move(tree_bytes), everywhere);
+  const std::vector<Bytes> all_records = collect(st.prm.comm, std::move(records), everywhere);
+  if (!everywhere && d.rank != 0) return false;
+  // The trees, block after block, give every cell's and block's place in the whole order.
+  const int cells = grid.num_cells();
+  std::vector<std::uint32_t> start(cells + 1, 0), root(cells + 1, 0), nodes;
+  std::vector<std::size_t> cursor(d.ranks, 0);
+  auto next = [&](int q) {
+    std::uint32_t v;
+    std::memcpy(&v, all_trees[q].data() + sizeof(v) * cursor[q]++, sizeof(v));
+    return v;
+  };
+  std::vector<std::uint32_t> block_first(grid.num_blocks() + 1, 0);
+  for (int b = 0; b < grid.num_blocks(); ++b) {
+    const int q = d.owner[b];
+    block_first[b] = start[grid.block_first_cell(b)];
+    for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
+      const std::uint32_t count = next(q), n_nodes = next(q);
+      root[c] = static_cast<std::uint32_t>(nodes.size() / 4);
+      for (std::uint32_t k = 0; k < n_nodes; ++k) {
+        const std::uint32_t begin = next(q), end = next(q), child = next(q), children = next(q);
+        nodes.insert(nodes.end(), {begin + start[c], end + start[c], children ? child + root[c] : child, children});
+      }
+      start[c + 1] = start[c] + count;
+    }
   }
-  st.prm.comm.exchange(send, recv);
-  for (int q = 0; q < d.ranks; ++q)
-    if (q != d.rank) unpack_records(st, in[q], recv[q], 0);
+  block_first.back() = start.back();
+  root.back() = static_cast<std::uint32_t>(nodes.size() / 4);
+  ranges = start;
+  ranges.insert(ranges.end(), root.begin(), root.end());
+  ranges.insert(ranges.end(), nodes.begin(), nodes.end());
+  // The particles: each rank's blocks in the order it packed them.
+  renew_held(whole, st.held, start.back());
+  const std::vector<Column*> columns = held_columns(whole, st.held);
+  std::vector<std::size_t> at(d.ranks, 0);
+  for (int b = 0; b < grid.num_blocks(); ++b) {
+    const int q = d.owner[b];
+    at[q] = unpack_records(whole, columns, index_range(block_first[b], block_first[b + 1]), all_records[q], at[q]);
+  }
+  return true;
 }
 
 // The busiest rank's work over the mean, minus one (0: balanced).
@@ -270,41 +300,29 @@ template <class S> std::vector<PairTask<SolverState<S>::D>> local_pair_tasks(con
   return out;
 }
 
-// The conserved totals, summed block by block in block order (u: every particle's internal
-// energy): the same bits for any number of ranks, from one allgather of each rank's blocks' sums.
-template <class S> SumTotals block_totals(const SolverState<S>& st, const double* u) {
-  constexpr int D = SolverState<S>::D;
-  constexpr int fields = 7;  // mass, 3 momenta, kinetic, thermal, sum m|v|
-  const Domain& dom = st.domain;
-  const std::vector<int>& mine = dom.owned[dom.rank];
-  std::vector<double> sums(fields * mine.size(), 0.0);
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    const Range r = st.block_range(mine[k]);
-    double* t = &sums[fields * k];
-    for (std::uint32_t i = r.begin; i < r.end; ++i) {
-      const double m = st.p.m[i];
-      double v2 = 0;
-      for (int d = 0; d < D; ++d) {
-        t[1 + d] += m * st.p.v[d][i];
-        v2 += st.p.v[d][i] * st.p.v[d][i];
-      }
-      t[0] += m;
-      t[4] += 0.5 * m * v2;
-      t[5] += m * u[i];
-      t[6] += m * std::sqrt(v2);
+// One block's terms of the conserved totals, added to t: mass, 3 momenta, kinetic, thermal, sum m|v|.
+inline constexpr int total_fields = 7;
+template <int D, class Store>
+void add_block_totals(const Store& p, const double* u, std::uint32_t begin, std::uint32_t end, double* t) {
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const double m = p.m[i];
+    double v2 = 0;
+    for (int d = 0; d < D; ++d) {
+      t[1 + d] += m * p.v[d][i];
+      v2 += p.v[d][i] * p.v[d][i];
     }
+    t[0] += m;
+    t[4] += 0.5 * m * v2;
+    t[5] += m * u[i];
+    t[6] += m * std::sqrt(v2);
   }
-  Bytes bytes(sums.size() * sizeof(double));
-  std::memcpy(bytes.data(), sums.data(), bytes.size());
-  const std::vector<Bytes> all = st.prm.comm.allgather(bytes);
-  std::vector<double> by_block(fields * st.slots.size());
-  for (int q = 0; q < dom.ranks; ++q)
-    for (std::size_t k = 0; k < dom.owned[q].size(); ++k)
-      std::memcpy(&by_block[fields * dom.owned[q][k]], all[q].data() + fields * sizeof(double) * k,
-                  fields * sizeof(double));
+}
+
+// The blocks' terms summed in block order: the same bits wherever each block's were computed.
+inline SumTotals sum_block_totals(const std::vector<double>& by_block) {
   SumTotals out;
-  for (std::size_t b = 0; b < st.slots.size(); ++b) {
-    const double* t = &by_block[fields * b];
+  for (std::size_t b = 0; b < by_block.size() / total_fields; ++b) {
+    const double* t = &by_block[total_fields * b];
     out.mass += t[0];
     for (int k = 0; k < 3; ++k) out.momentum[k] += t[1 + k];
     out.kinetic += t[4];
@@ -312,6 +330,29 @@ template <class S> SumTotals block_totals(const SolverState<S>& st, const double
     out.momentum_scale += t[6];
   }
   return out;
+}
+
+// The conserved totals, summed block by block in block order (u: every held particle's internal
+// energy; range_of(b): block b's particles in st.p): the same bits for any number of ranks, from
+// one allgather of each rank's blocks' sums.
+template <class S, class RangeOf> SumTotals block_totals(const SolverState<S>& st, const double* u, RangeOf range_of) {
+  constexpr int D = SolverState<S>::D;
+  const Domain& dom = st.domain;
+  const std::vector<int>& mine = dom.owned[dom.rank];
+  std::vector<double> sums(total_fields * mine.size(), 0.0);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const Range r = range_of(mine[k]);
+    add_block_totals<D>(st.p, u, r.begin, r.end, &sums[total_fields * k]);
+  }
+  Bytes bytes(sums.size() * sizeof(double));
+  std::memcpy(bytes.data(), sums.data(), bytes.size());
+  const std::vector<Bytes> all = st.prm.comm.allgather(bytes);
+  std::vector<double> by_block(total_fields * st.slots.size());
+  for (int q = 0; q < dom.ranks; ++q)
+    for (std::size_t k = 0; k < dom.owned[q].size(); ++k)
+      std::memcpy(&by_block[total_fields * dom.owned[q][k]], all[q].data() + total_fields * sizeof(double) * k,
+                  total_fields * sizeof(double));
+  return sum_block_totals(by_block);
 }
 
 // Every block's slot from its owner (the collect node and the host read them all).
@@ -328,21 +369,27 @@ template <class S> void share_slots(SolverState<S>& st) {
         std::memcpy(&st.slots[d.owned[q][k]], all[q].data() + k * sizeof(BlockSlot), sizeof(BlockSlot));
 }
 
-// The blocks' owners: rank 0 partitions, every rank takes it. A block weighs its particle updates
-// since the last partition (the cost of its tasks, counted rather than timed, so the partition
-// is the same on every run), or on a new grid its particles.
-template <class S> Domain partition(const SolverState<S>& st) {
+// The blocks' weights for a partition: a block's particle updates since the last partition (the
+// cost of its tasks, counted rather than timed, so the partition is the same on every run), or
+// on a new grid its particles (counts: every rank's together).
+template <class S> std::vector<double> block_weights(const SolverState<S>& st, const std::vector<double>& counts) {
+  const std::size_t nb = counts.size();
+  const bool measured =
+      st.work.size() == nb && std::any_of(st.work.begin(), st.work.end(), [](double w) { return w > 0; });
+  std::vector<double> w(nb);
+  for (std::size_t b = 0; b < nb; ++b) w[b] = 1.0 + (measured ? st.work[b] : counts[b]);
+  return w;
+}
+
+// The blocks' owners: rank 0 partitions, every rank takes it.
+template <class S> Domain partition(const SolverState<S>& st, const std::vector<double>& weights) {
   const Comm& comm = st.prm.comm;
   const int nb = st.grid->num_blocks();
   std::vector<int> owner(nb, 0);
   if (!comm.alone()) {
     Bytes bytes;
     if (comm.rank() == 0) {
-      const bool measured = st.work.size() == static_cast<std::size_t>(nb) &&
-                            std::any_of(st.work.begin(), st.work.end(), [](double w) { return w > 0; });
-      std::vector<double> w(nb);
-      for (int b = 0; b < nb; ++b) w[b] = 1.0 + (measured ? st.work[b] : st.grid->block_end(b) - st.grid->block_begin(b));
-      owner = partition_blocks(st.neighbours, w, comm.size());
+      owner = partition_blocks(st.neighbours, weights, comm.size());
       bytes.resize(nb * sizeof(int));
       std::memcpy(bytes.data(), owner.data(), bytes.size());
     }

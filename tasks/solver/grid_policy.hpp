@@ -68,15 +68,42 @@ template <class S> double widest_cells(const SolverState<S>& st) {
   return *std::min_element(st.prm.box.begin(), st.prm.box.begin() + SolverState<S>::D);
 }
 
+// The particles this rank speaks for: across ranks, once spread, those of its own blocks (its
+// halo copies are its neighbours'); otherwise every particle it holds.
+template <class S, class Fn> void for_each_own(const SolverState<S>& st, Fn&& fn) {
+  if (!st.spread) {
+    for (std::size_t i = 0; i < st.p.size(); ++i) fn(i);
+    return;
+  }
+  for (int b = 0; b < st.grid->num_blocks(); ++b)
+    if (st.domain.mine[b])
+      for (std::uint32_t i = st.grid->block_begin(b); i < st.grid->block_end(b); ++i) fn(i);
+}
+
+// Every particle's least and (negated) largest coordinate, over every rank: lo[d], -hi[d].
+template <class S> std::vector<double> coordinate_range(const SolverState<S>& st) {
+  constexpr int D = SolverState<S>::D;
+  std::vector<double> r(2 * D, std::numeric_limits<double>::infinity());
+  for_each_own(st, [&](std::size_t i) {
+    for (int d = 0; d < D; ++d) {
+      r[d] = std::min(r[d], st.p.x[d][i]);
+      r[D + d] = std::min(r[D + d], -st.p.x[d][i]);
+    }
+  });
+  return st.prm.comm.minimum(std::move(r));
+}
+
 // Periodic: the box. Open: the particles' bounding box with a margin for them to move into.
 template <class S> GridRegion grid_region(const SolverState<S>& st, double min_width) {
+  constexpr int D = SolverState<S>::D;
   if (st.prm.periodic) return {{}, st.prm.box, true};
+  const std::vector<double> range = coordinate_range(st);
   GridRegion r{{}, {}, false};
-  for (int d = 0; d < SolverState<S>::D; ++d) {
-    const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
-    const double margin = std::max(0.05 * (*hi - *lo), min_width);
-    r.lo[d] = *lo - margin;
-    r.size[d] = *hi - *lo + 2 * margin;
+  for (int d = 0; d < D; ++d) {
+    const double lo = range[d], hi = -range[D + d];
+    const double margin = std::max(0.05 * (hi - lo), min_width);
+    r.lo[d] = lo - margin;
+    r.size[d] = hi - lo + 2 * margin;
   }
   return r;
 }
@@ -84,12 +111,12 @@ template <class S> GridRegion grid_region(const SolverState<S>& st, double min_w
 // Open boundaries: particles that left the grid's region sort into its edge cells, which is
 // correct but slow; re-grid when that happens.
 template <class S> bool inside_region(const SolverState<S>& st) {
+  constexpr int D = SolverState<S>::D;
   if (st.prm.periodic) return true;
   const GridRegion& r = st.grid->region();
-  for (int d = 0; d < SolverState<S>::D; ++d) {
-    const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
-    if (*lo < r.lo[d] || *hi > r.lo[d] + r.size[d]) return false;
-  }
+  const std::vector<double> range = coordinate_range(st);
+  for (int d = 0; d < D; ++d)
+    if (range[d] < r.lo[d] || -range[D + d] > r.lo[d] + r.size[d]) return false;
   return true;
 }
 
@@ -122,7 +149,7 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
 // same bits for any thread count) and takes the scratch's storage, leaving its old one as the next
 // column's scratch: one scratch column, allocated by the host, whatever the number of threads (one
 // per worker is 2 MiB each at 64^3 particles: 32 MiB at 16 threads). The blocks' summaries are
-// summarise_blocks()'s, once the particles are current (across ranks, after take_over()).
+// summarise_blocks()'s, once the particles are current (across ranks, once each rank holds its own).
 template <class S> std::vector<std::uint32_t> sort_particles(SolverState<S>& st) {
   std::vector<std::uint32_t> order = st.grid->sort_order(st.p.x);
   Column scratch(order.size());
@@ -133,6 +160,11 @@ template <class S> std::vector<std::uint32_t> sort_particles(SolverState<S>& st)
   }
   scratch = Column{};
   st.p.permute_integers(order);
+  if (!st.place.empty()) {
+    std::vector<std::uint64_t> place(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) place[k] = st.place[order[k]];
+    st.place.swap(place);
+  }
   // The trees changed: drift and ghost fill these. Old ones go before more are made (not both).
   if (st.bounds.capacity() < st.grid->node_count()) st.bounds = {};
   st.bounds.assign(st.grid->node_count(), {});
@@ -155,19 +187,17 @@ template <class S> void summarise_blocks(SolverState<S>& st) {
   });
 }
 
-// New cells at least min_width wide (at most widest_cells()), their blocks, and the particles
-// sorted into them (the caller builds the graph for them and summarises the blocks); returns the
-// sort's permutation.
-template <class S> std::vector<std::uint32_t> regrid(SolverState<S>& st, double min_width) {
+// New cells at least min_width wide (at most widest_cells()) and their blocks, still empty: the
+// caller sorts the particles into them, builds the graph for them and summarises the blocks.
+template <class S> void new_grid(SolverState<S>& st, double min_width) {
   constexpr int D = SolverState<S>::D;
   const double width = std::min(min_width, widest_cells(st));
   const GridRegion region = grid_region(st, width);
   st.grid.reset();  // not two grids at once
-  st.grid = std::make_unique<CellGrid<D>>(region, width, st.p.size(), st.prm.block_particles);
+  st.grid = std::make_unique<CellGrid<D>>(region, width, st.total_particles, st.prm.block_particles);
   st.slots.assign(st.grid->num_blocks(), BlockSlot{});
   st.neighbours.clear();
   for (int b = 0; b < st.grid->num_blocks(); ++b) st.neighbours.push_back(st.grid->block_neighbours(b));
-  return sort_particles(st);
 }
 
 }  // namespace sphtask::tasks

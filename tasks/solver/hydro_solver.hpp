@@ -158,9 +158,11 @@ class HydroSolver {
   // the time bins and the blocks' summaries, with a format version and the signature of the
   // scheme and its parameters; restore_hydro_solver() continues bit for bit.
   virtual Checkpoint save() const = 0;
-  // Across ranks: every rank gets every particle's current state (collective: every rank calls it
-  // at the same point). Before save(), the fields, the snapshot's fields and the totals.
-  virtual void synchronise() = 0;
+  // Across ranks, where each rank holds its own blocks and their halo: every particle's current
+  // state, in the order one rank would hold them, on rank 0 (before save() and the snapshot's
+  // fields, which rank 0 writes) or on every rank (before field() and ids()), until the next
+  // step. Collective: every rank calls it at the same point.
+  virtual void synchronise(bool everywhere) = 0;
   // Summed block by block, in block order: the same bits for any number of ranks, without moving
   // particles (collective across ranks).
   virtual SumTotals totals() const = 0;

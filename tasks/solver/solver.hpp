@@ -9,6 +9,8 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "tasks/graph/parallel_loop.hpp"
@@ -23,6 +25,7 @@
 #include "tasks/solver/grid_policy.hpp"
 #include "tasks/solver/integrator_nodes.hpp"
 #include "tasks/solver/outputs.hpp"
+#include "tasks/solver/redistribution.hpp"
 #include "tasks/solver/solver_state.hpp"
 
 namespace sphtask::tasks {
@@ -56,6 +59,10 @@ template <class S> class Solver final : public HydroSolver {
   // A checkpoint's state (restore_hydro_solver()).
   void restore(const Checkpoint& state) {
     restore_checkpoint(st_, state);
+    std::vector<double> sizes;
+    for (int b = 0; b < st_.grid->num_blocks(); ++b) sizes.push_back(st_.grid->block_end(b) - st_.grid->block_begin(b));
+    st_.domain = partition(st_, block_weights(st_, sizes));
+    if (!st_.domain.alone()) spread_out(st_);
     build_graph();
   }
 
@@ -79,7 +86,10 @@ template <class S> class Solver final : public HydroSolver {
         end_fire();
         return report();
       }
-      if (attempt == 8) fail_capped(st_);
+      if (attempt == 8) {
+        synchronise(true);  // (the message names the largest h of all)
+        fail_capped(st_);
+      }
       h_max = 0;
       for (const BlockSlot& s : st_.slots) h_max = std::max(h_max, s.h_max);
       h_max *= 2;
@@ -94,6 +104,7 @@ template <class S> class Solver final : public HydroSolver {
   StepReport step(double t_limit, std::int64_t step, bool record) override {
     StepContext& ctx = st_.ctx;
     ctx.step = step;
+    hold_own();
     derived_.clear();  // views of derived fields last until the next step (the API's promise)
     st_.clock.plan(ctx, t_limit);
     const Motion m = motion(st_, ctx.dt);
@@ -101,12 +112,12 @@ template <class S> class Solver final : public HydroSolver {
     bool sorted = false;
     if (!fits(st_, m.support, m.drifted + m.this_drift)) {
       sorted = true;
-      refresh_changed_halo(st_);  // (a rank's halo is current before a sort: take_over())
-      // Particles change blocks: bring every block's predictions to now (each rank those it keeps).
+      refresh_changed_halo(st_);  // (the halo copies a rank keeps are current)
+      // Particles change blocks: bring every block's predictions to now (each rank those it
+      // keeps; a halo copy's are its owner's bits).
       parallel_loop(st_.grid->num_blocks(), 8, [&](std::size_t b) {
         if (st_.domain.kept[b]) predict(st_, static_cast<int>(b), st_.clock.time, st_.h_cell_limit);
       });
-      share_positions();  // every rank sorts every particle
       const double width = std::min(st_.prm.cell_margin * m.support + 2 * m.this_drift, widest_cells(st_));
       const bool same_cells = st_.prm.periodic && width == st_.grid->requested_width();  // already spanning the box
       if (!same_cells && (!sort_would_last(st_, m.support, m.this_drift) ||
@@ -132,23 +143,40 @@ template <class S> class Solver final : public HydroSolver {
     return rep;
   }
 
-  Checkpoint save() const override { return save_checkpoint(st_); }
-
-  SumTotals totals() const override { return block_totals(st_, tasks::field(st_, "u", derived_).data[0]); }
-
-  void synchronise() override {
-    if (synchronised_) return;
-    gather_everything(st_);
-    synchronised_ = positions_shared_ = true;
+  Checkpoint save() const override {
+    if (st_.spread && !local_) throw std::logic_error("a checkpoint across ranks needs synchronise() first");
+    return save_checkpoint(st_, st_.spread ? &whole_ranges_ : nullptr);
   }
 
-  std::size_t size() const override { return st_.p.size(); }
+  SumTotals totals() const override {
+    const double* u = tasks::field(st_, "u", derived_).data[0];
+    if (!local_) return block_totals(st_, u, [this](int b) { return st_.block_range(b); });
+    return block_totals(st_, u, [this](int b) {  // every particle is here (synchronise())
+      return Range{whole_ranges_[st_.grid->block_first_cell(b)], whole_ranges_[st_.grid->block_first_cell(b + 1)]};
+    });
+  }
+
+  // Across ranks: every particle, in the whole order, on rank 0 or on every rank, until the next
+  // step (a rank's own store waits aside).
+  void synchronise(bool everywhere) override {
+    if (!st_.spread || gathered_ == (everywhere ? 2 : 1) || gathered_ == 2) return;
+    hold_own();
+    Store whole{};
+    if (gather_whole(st_, whole, whole_ranges_, everywhere)) {
+      local_.emplace(std::move(st_.p));
+      st_.p = std::move(whole);
+    }
+    gathered_ = everywhere ? 2 : 1;
+  }
+
+  std::size_t size() const override { return st_.total_particles; }
   std::span<const std::int64_t> ids() const override { return st_.p.id; }
   std::vector<std::string> field_names() const override { return tasks::field_names(st_); }
   FieldColumns field(std::string_view name) const override { return tasks::field(st_, name, derived_); }
   std::vector<OutputField> snapshot_fields() const override { return tasks::snapshot_fields(st_); }
   std::vector<SchemeAttribute> describe() const override { return tasks::describe(st_); }
-  std::size_t particle_bytes() const override { return st_.p.bytes(); }
+  // What a rank holds while it steps (not the whole store of an output).
+  std::size_t particle_bytes() const override { return local_ ? local_->bytes() : st_.p.bytes(); }
 
   GridInfo grid_info() const override {
     GridInfo g;
@@ -178,54 +206,76 @@ template <class S> class Solver final : public HydroSolver {
   }
 
  private:
-  // Across ranks every rank sorts every particle alike, from everyone's positions; each then
-  // takes the particles its blocks (and halo) hold now from the ranks that held them.
+  // New cells. Before the first sort every rank sorts every particle (and then keeps its own
+  // blocks and their halo); after it each rank sends its own to the ranks that keep them now.
   void regrid(double min_width) {
-    BeforeSort was;
-    if (st_.grid) {
-      refresh_changed_halo(st_);
-      share_positions();
-      was = before_sort(st_);
+    if (!st_.spread) {
+      graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
+      new_grid(st_, min_width);
+      sort_particles(st_);
+      st_.work.clear();
+      std::vector<double> sizes;
+      for (int b = 0; b < st_.grid->num_blocks(); ++b) sizes.push_back(st_.grid->block_end(b) - st_.grid->block_begin(b));
+      st_.domain = partition(st_, block_weights(st_, sizes));
+      if (!st_.domain.alone()) spread_out(st_);
+    } else {
+      refresh_changed_halo(st_);  // (the halo copies a rank keeps are current)
+      const BeforeSort was = before_sort(st_);
+      graph_.reset();
+      new_grid(st_, min_width);
+      const std::vector<std::int32_t> to = destinations(st_);
+      st_.work.clear();
+      st_.domain = partition(st_, block_weights(st_, destination_counts(st_, to, was)));
+      move_to_keepers(st_, to, was, sort_buffers_);
+      sort_particles(st_);
+      number_particles(st_);
     }
-    graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
-    const std::vector<std::uint32_t> order = tasks::regrid(st_, min_width);
     build_graph();
-    settle_sort(order, was);
+    settle_sort();
   }
 
-  // The same cells: the blocks are partitioned again if their work has become too unequal.
+  // The same cells: across ranks the blocks are partitioned again first if their work has
+  // become too unequal.
   void resort() {
+    if (!st_.spread) {
+      sort_particles(st_);
+      settle_sort();
+      return;
+    }
     const BeforeSort was = before_sort(st_);
-    const std::vector<std::uint32_t> order = sort_particles(st_);
-    if (!st_.domain.alone() && imbalance(st_) > st_.prm.repartition_trigger) {
-      st_.domain = partition(st_);
+    const std::vector<std::int32_t> to = destinations(st_);
+    const bool repartition = imbalance(st_) > st_.prm.repartition_trigger;
+    if (repartition) {
+      st_.domain = partition(st_, block_weights(st_, destination_counts(st_, to, was)));
       st_.work.assign(st_.grid->num_blocks(), 0.0);
-      localise_tasks();
       ++st_.repartitions;
     }
-    settle_sort(order, was);
+    move_to_keepers(st_, to, was, sort_buffers_);
+    sort_particles(st_);
+    number_particles(st_);
+    if (repartition) localise_tasks();
+    settle_sort();
   }
 
-  // After a sort with permutation `order`, from where the particles were (empty: every rank had everything).
-  void settle_sort(const std::vector<std::uint32_t>& order, const BeforeSort& was) {
-    if (!was.empty()) take_over(st_, was, order);
+  // After a sort: this rank's blocks summarised, every block's slot on every rank.
+  void settle_sort() {
     summarise_blocks(st_);
     share_slots(st_);
     st_.needed_before.assign(st_.grid->num_blocks(), 0);  // every kept block is current
-    positions_shared_ = false;
   }
 
-  void share_positions() {
-    if (positions_shared_) return;
-    gather_positions(st_);
-    positions_shared_ = true;
+  // Back to this rank's own store after synchronise().
+  void hold_own() {
+    gathered_ = 0;
+    if (!local_) return;
+    st_.p = std::move(*local_);
+    local_.reset();
+    whole_ranges_ = {};
   }
 
   // One step as data: the integrator's phases around the scheme's loops.
   void build_graph() {
     using enum PhaseShape;
-    st_.work.clear();
-    st_.domain = partition(st_);
     st_.work.assign(st_.grid->num_blocks(), 0.0);
     localise_tasks();
     st_.needed_before.assign(st_.grid->num_blocks(), 0);  // (each rank holds the whole state it starts from)
@@ -288,21 +338,26 @@ template <class S> class Solver final : public HydroSolver {
   void localise_tasks() { local_tasks_ = local_pair_tasks(st_); }
 
   // One fire; across ranks, a block that reports a problem brings every particle to every rank,
-  // so that the diagnostic names its values wherever it is written.
+  // so that the diagnostic names its values wherever it is written: its owner first turns the
+  // particles it names into their places in the whole order.
   void fire(bool record) {
     graph_->fire(record);
     st_.needed_before = st_.ctx.block_needed;
     for (std::size_t b = 0; b < st_.slots.size(); ++b)
       if (st_.ctx.block_active[b]) st_.work[b] += st_.slots[b].active;
-    positions_shared_ = false;
-    synchronised_ = st_.domain.alone();
-    if (synchronised_) return;
+    if (!st_.spread) return;
+    bool problem = false;
     for (std::size_t b = 0; b < st_.slots.size(); ++b) {
-      const BlockSlot& s = st_.slots[b];
-      if (st_.ctx.block_active[b] && (s.ghost.failed >= 0 || s.bad >= 0 || s.slow >= 0)) {
-        synchronise();
-        return;
-      }
+      BlockSlot& s = st_.slots[b];
+      if (!st_.ctx.block_active[b] || (s.ghost.failed < 0 && s.bad < 0 && s.slow < 0)) continue;
+      problem = true;
+      if (!st_.domain.mine[b]) continue;
+      for (auto* i : {&s.ghost.failed, &s.bad, &s.slow})
+        if (*i >= 0) *i = static_cast<std::remove_reference_t<decltype(*i)>>(st_.place[*i]);
+    }
+    if (problem) {
+      share_slots(st_);
+      synchronise(true);
     }
   }
 
@@ -379,8 +434,10 @@ template <class S> class Solver final : public HydroSolver {
 
   SolverState<S> st_;
   std::vector<PairTask<D>> local_tasks_;  // across ranks: pair_task()
-  bool synchronised_ = true;      // every rank holds every particle's current state
-  bool positions_shared_ = false; // every rank holds every particle's current position
+  std::optional<Store> local_;             // across ranks, after synchronise(): this rank's own store
+  std::vector<std::uint32_t> whole_ranges_;  // and the whole order's cell ranges (CellGrid::ranges())
+  int gathered_ = 0;                         // by synchronise(): 1 to rank 0, 2 to every rank
+  SortBuffers sort_buffers_;
   std::unique_ptr<TaskGraph> graph_;
   mutable std::map<std::string, Column, std::less<>> derived_;  // storage behind field() of derived fields
 };

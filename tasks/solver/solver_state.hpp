@@ -5,10 +5,12 @@
 // diagnostics, checkpoints) are functions of it.
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "tasks/cells/cell_bounds.hpp"
 #include "tasks/cells/cell_grid.hpp"
+#include "tasks/comm/comm.hpp"
 #include "tasks/comm/domain.hpp"
 #include "tasks/loops/limiter.hpp"
 #include "tasks/loops/pair_loop.hpp"
@@ -24,7 +26,8 @@ template <class S> struct SolverState {
   static constexpr int D = K::dim;
   using Store = typename S::Store;
 
-  SolverState(Store particles, const HydroParams& params) : prm(params), p(std::move(particles)), scheme(p, prm) {}
+  SolverState(Store particles, const HydroParams& params)
+      : prm(params), p(std::move(particles)), scheme(p, prm), total_particles(p.size()) {}
   SolverState(const SolverState&) = delete;  // the scheme refers to p
 
   HydroParams prm;
@@ -43,6 +46,23 @@ template <class S> struct SolverState {
   std::vector<std::uint8_t> needed_before;   // blocks the last fire needed (their halo copies are stale)
   std::vector<double> work;                  // per block: particle updates since the last partition
   int repartitions = 0;
+  // Across ranks, once spread (distribution.hpp): a rank holds its blocks and their halo, and
+  // each particle's place in the order one rank holding every particle would give it.
+  std::size_t total_particles;
+  bool spread = false;
+  std::vector<std::uint64_t> place;
+  std::vector<std::uint8_t> held;            // which double columns a particle's record carries
+  // The exchanges' buffers, one per rank, kept from one exchange to the next: on this machine a
+  // fresh page costs a fault at its first touch (new buffers made the 48^3 box's steps at 4 ranks
+  // 1.6x as long).
+  std::vector<Bytes> send_buffers, recv_buffers;
+  std::pair<std::vector<Bytes>&, std::vector<Bytes>&> buffers() {
+    send_buffers.resize(domain.ranks);
+    recv_buffers.resize(domain.ranks);
+    for (Bytes& b : send_buffers) b.clear();
+    for (Bytes& b : recv_buffers) b.clear();
+    return {send_buffers, recv_buffers};
+  }
 
   Range block_range(int b) const { return {grid->block_begin(b), grid->block_end(b)}; }
   LimiterParams limiter() const {
