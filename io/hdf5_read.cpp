@@ -83,6 +83,18 @@ struct Source {
     if (dataset) return H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
     return H5Aread(attribute.get(), memory_type, buffer);
   }
+  // Rows first .. first + count - 1 of a dataset (all of every further dimension).
+  herr_t read_rows(hid_t memory_type, void* buffer, const std::vector<hsize_t>& dims, Rows rows) const {
+    std::vector<hsize_t> start(dims.size(), 0), count(dims);
+    start[0] = rows.first;
+    count[0] = rows.count;
+    const h5::Dataspace file(H5Scopy(space.get()));
+    if (!file || H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0)
+      return -1;
+    const h5::Dataspace memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+    if (!memory) return -1;
+    return H5Dread(dataset.get(), memory_type, memory.get(), file.get(), H5P_DEFAULT, buffer);
+  }
 };
 
 const char* class_name(H5T_class_t c) {
@@ -144,9 +156,21 @@ void require_class(const InputFile& in, const Source& s, bool allow_float) {
 }
 
 template <class T>
-std::vector<T> read_all(const InputFile& in, const Source& s, hid_t memory_type) {
-  const hssize_t count = H5Sget_simple_extent_npoints(s.space.get());
+std::vector<T> read_all(const InputFile& in, const Source& s, hid_t memory_type, std::optional<Rows> rows = {}) {
+  hssize_t count = H5Sget_simple_extent_npoints(s.space.get());
   if (count < 0) in.fail(s.object, "cannot read its shape");
+  if (rows) {
+    const std::vector<hsize_t> dims = dims_of(in, s);
+    if (dims.empty() || rows->first + rows->count > dims[0]) return {};  // (the caller's shape check says why)
+    hssize_t row = 1;
+    for (std::size_t k = 1; k < dims.size(); ++k) row *= static_cast<hssize_t>(dims[k]);
+    count = static_cast<hssize_t>(rows->count) * row;
+    require_plausible_size(in, s.object, static_cast<std::uint64_t>(count), H5Tget_size(s.type.get()), sizeof(T));
+    std::vector<T> values(static_cast<std::size_t>(count));
+    if (count > 0 && s.read_rows(memory_type, values.data(), dims, *rows) < 0)
+      in.fail(s.object, "cannot read the data (file truncated or corrupt?)");
+    return values;
+  }
   require_plausible_size(in, s.object, static_cast<std::uint64_t>(count), H5Tget_size(s.type.get()),
                          sizeof(T));
   std::vector<T> values(static_cast<std::size_t>(count));
@@ -155,19 +179,20 @@ std::vector<T> read_all(const InputFile& in, const Source& s, hid_t memory_type)
   return values;
 }
 
-std::vector<double> read_as_doubles(const InputFile& in, const Source& s) {
+std::vector<double> read_as_doubles(const InputFile& in, const Source& s, std::optional<Rows> rows = {}) {
   require_class(in, s, true);
-  return read_all<double>(in, s, H5T_NATIVE_DOUBLE);
+  return read_all<double>(in, s, H5T_NATIVE_DOUBLE, rows);
 }
 
-std::vector<std::int64_t> read_as_ints(const InputFile& in, const Source& s, bool allow_float) {
+std::vector<std::int64_t> read_as_ints(const InputFile& in, const Source& s, bool allow_float,
+                                       std::optional<Rows> rows = {}) {
   require_class(in, s, allow_float);
   const bool unsigned64 = H5Tget_class(s.type.get()) == H5T_INTEGER &&
                           H5Tget_sign(s.type.get()) == H5T_SGN_NONE &&
                           H5Tget_size(s.type.get()) == 8;
-  if (!unsigned64) return read_all<std::int64_t>(in, s, H5T_NATIVE_INT64);
+  if (!unsigned64) return read_all<std::int64_t>(in, s, H5T_NATIVE_INT64, rows);
   // HDF5 would clip values above INT64_MAX silently, which could fake duplicate IDs.
-  const std::vector<std::uint64_t> raw = read_all<std::uint64_t>(in, s, H5T_NATIVE_UINT64);
+  const std::vector<std::uint64_t> raw = read_all<std::uint64_t>(in, s, H5T_NATIVE_UINT64, rows);
   std::vector<std::int64_t> values(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (raw[i] > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
@@ -226,14 +251,14 @@ std::optional<std::vector<std::int64_t>> read_int_attribute(const InputFile& in,
   return read_as_ints(in, *s, true);
 }
 
-Array<double> read_doubles(const InputFile& in, const std::string& name) {
+Array<double> read_doubles(const InputFile& in, const std::string& name, std::optional<Rows> rows) {
   const Source s = open_dataset(in, name);
-  return {read_as_doubles(in, s), dims_of(in, s)};
+  return {read_as_doubles(in, s, rows), dims_of(in, s)};
 }
 
-Array<std::int64_t> read_ints(const InputFile& in, const std::string& name) {
+Array<std::int64_t> read_ints(const InputFile& in, const std::string& name, std::optional<Rows> rows) {
   const Source s = open_dataset(in, name);
-  return {read_as_ints(in, s, false), dims_of(in, s)};
+  return {read_as_ints(in, s, false, rows), dims_of(in, s)};
 }
 
 }  // namespace sphtask::io::detail

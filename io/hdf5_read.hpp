@@ -55,9 +55,14 @@ struct Array {
   std::vector<hsize_t> dims;
 };
 
+// Rows first .. first + count - 1 of a dataset, by hyperslab (each MPI rank its share).
+struct Rows {
+  std::uint64_t first = 0, count = 0;
+};
+
 // Any numeric type as double; any integer type as int64 (unsigned values above 2^63 - 1
-// are rejected rather than wrapped).
-Array<double> read_doubles(const InputFile& in, const std::string& name);
-Array<std::int64_t> read_ints(const InputFile& in, const std::string& name);
+// are rejected rather than wrapped). With rows, only those (dims stays the whole shape).
+Array<double> read_doubles(const InputFile& in, const std::string& name, std::optional<Rows> rows = {});
+Array<std::int64_t> read_ints(const InputFile& in, const std::string& name, std::optional<Rows> rows = {});
 
 }  // namespace sphtask::io::detail

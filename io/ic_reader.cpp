@@ -44,9 +44,9 @@ std::string find_dataset(const InputFile& in, std::initializer_list<const char*>
   in.fail(kGas + "/" + *names.begin(), fmt::format("missing dataset (found{})", others));
 }
 
-std::vector<double> read_field(const InputFile& in, const std::string& name, std::size_t n,
-                               int ncomp) {
-  detail::Array<double> a = detail::read_doubles(in, name);
+std::vector<double> read_field(const InputFile& in, const std::string& name, std::size_t n, int ncomp,
+                               std::optional<detail::Rows> rows) {
+  detail::Array<double> a = detail::read_doubles(in, name, rows);
   check_shape(in, name, a.dims, n, ncomp);
   return std::move(a.values);
 }
@@ -63,7 +63,7 @@ std::array<std::vector<double>, 3> split(const std::vector<double>& rows, std::s
 
 }  // namespace
 
-InitialConditions read_ic(const std::string& path) {
+InitialConditions read_ic(const std::string& path, int part, int parts) {
   h5::silence_errors();
   const InputFile in = detail::open_input(path);
   const detail::IcHeader header = detail::read_ic_header(in);
@@ -75,38 +75,48 @@ InitialConditions read_ic(const std::string& path) {
   ic.box = header.box;
   ic.time = header.time;
   ic.entropy_given = header.entropy_given;
-  ic.n = header.n;
+  ic.total = header.n;
   ic.other_particles = header.others;
-  const std::size_t n = ic.n;
+  const std::size_t n = ic.total;
+  std::optional<detail::Rows> rows;
+  if (parts > 1) {
+    ic.first = n * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+    rows = detail::Rows{ic.first, n * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts) - ic.first};
+  }
+  ic.n = rows ? rows->count : n;
 
   FieldNames names;
   names.ids = kGas + "/ParticleIDs";
-  detail::Array<std::int64_t> id = detail::read_ints(in, names.ids);
+  detail::Array<std::int64_t> id = detail::read_ints(in, names.ids, rows);
   check_shape(in, names.ids, id.dims, n, 1);
   ic.id = std::move(id.values);
 
   names.coordinates = kGas + "/Coordinates";
-  ic.x = split(read_field(in, names.coordinates, n, 3), n);
+  ic.x = split(read_field(in, names.coordinates, n, 3, rows), ic.n);
   names.velocities = kGas + "/Velocities";
-  ic.v = split(read_field(in, names.velocities, n, 3), n);
+  ic.v = split(read_field(in, names.velocities, n, 3, rows), ic.n);
 
   names.masses = kGas + "/Masses";
   if (in.has(names.masses)) {
-    ic.m = read_field(in, names.masses, n, 1);
+    ic.m = read_field(in, names.masses, n, 1, rows);
   } else if (std::isfinite(header.mass_table) && header.mass_table > 0) {
-    ic.m.assign(n, header.mass_table);  // Gadget's equal-mass shortcut
+    ic.m.assign(ic.n, header.mass_table);  // Gadget's equal-mass shortcut
   } else {
     in.fail(names.masses, "missing dataset (and /Header/MassTable[0] is not > 0)");
   }
 
   names.smoothing_lengths = find_dataset(in, {"SmoothingLength", "SmoothingLengths"});
-  ic.h = read_field(in, names.smoothing_lengths, n, 1);
+  ic.h = read_field(in, names.smoothing_lengths, n, 1, rows);
   // With Flag_Entropy_ICs the internal-energy dataset holds the entropy, as in Gadget.
   names.internal_energies = find_dataset(in, {"InternalEnergy", "InternalEnergies"});
-  ic.u = read_field(in, names.internal_energies, n, 1);
+  ic.u = read_field(in, names.internal_energies, n, 1, rows);
 
   validate(ic, names);
   return ic;
+}
+
+void fail_repeated_id(const InitialConditions& ic, std::uint64_t first, std::uint64_t second, std::int64_t id) {
+  detail::fail_input(ic.path, kGas + "/ParticleIDs", fmt::format("particles {} and {} both have ID {}", first, second, id));
 }
 
 void validate(const InitialConditions& ic, const FieldNames& names) {
@@ -116,7 +126,7 @@ void validate(const InitialConditions& ic, const FieldNames& names) {
     if (!(std::isfinite(ic.box[d]) && ic.box[d] > 0))
       detail::fail_input(ic.path, "BoxSize", fmt::format("component {} is {} (must be finite and > 0)", d, ic.box[d]));
   // IDs first: the other checks name particles by their ID.
-  const detail::ParticleChecks check(ic.path, ic.id);
+  const detail::ParticleChecks check(ic.path, ic.id, ic.first);
   check.ids_valid(names.ids);
   check.finite(names.coordinates, ic.x);
   check.flat(names.coordinates, ic.x, ic.dimension);

@@ -13,7 +13,8 @@ struct InitialConditions {
   std::array<double, 3> box{};            // Header/BoxSize (scalar means a cube)
   double time = 0;                        // Header/Time (default 0)
   bool entropy_given = false;             // Header/Flag_Entropy_ICs: u[] holds A instead of u
-  std::size_t n = 0;
+  std::size_t n = 0;                      // particles here: the file's, or one rank's share of them
+  std::size_t first = 0, total = 0;       // the share: the file's particles first .. first + n - 1 of total
   std::uint64_t other_particles = 0;      // of types 1-5 (not gas): counted, not read
   // Components are separate arrays: x[0] has the n x coordinates, and so on. For
   // dimension < 3 the unused components are read too (and must be the same for all
@@ -34,7 +35,16 @@ struct InitialConditions {
 // Dimension not in {1,2,3} or inconsistent with the coordinates (an unused coordinate
 // component that differs between particles), negative IDs. All particles at one point is
 // not an error here.
-InitialConditions read_ic(const std::string& path);
+//
+// Across MPI ranks each reads its share (part of parts): the header and the shapes whole, and of
+// every particle dataset the rows [total part / parts, total (part + 1) / parts), by hyperslab.
+// The value checks then cover the share (duplicate IDs between shares are the caller's to find).
+InitialConditions read_ic(const std::string& path, int part = 0, int parts = 1);
+
+// Fails as read_ic does for two particles (places first < second in the file) with one ID, for a
+// pair that ranks reading shares found between them.
+[[noreturn]] void fail_repeated_id(const InitialConditions& ic, std::uint64_t first, std::uint64_t second,
+                                   std::int64_t id);
 
 // Names the value checks use in their messages: the datasets of a file, or the API's array names.
 struct FieldNames {

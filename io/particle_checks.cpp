@@ -14,7 +14,7 @@ constexpr std::array<char, 3> kAxis = {'x', 'y', 'z'};
 }
 
 std::string ParticleChecks::particle(std::size_t i) const {
-  return fmt::format("particle {} (ID {})", i, ids_[i]);
+  return fmt::format("particle {} (ID {})", first_ + i, ids_[i]);
 }
 
 void ParticleChecks::fail(const std::string& dataset, const std::string& problem) const {
@@ -23,7 +23,7 @@ void ParticleChecks::fail(const std::string& dataset, const std::string& problem
 
 void ParticleChecks::ids_valid(const std::string& dataset) const {
   for (std::size_t i = 0; i < ids_.size(); ++i)
-    if (ids_[i] < 0) fail(dataset, fmt::format("particle {} has ID {} (must be >= 0)", i, ids_[i]));
+    if (ids_[i] < 0) fail(dataset, fmt::format("particle {} has ID {} (must be >= 0)", first_ + i, ids_[i]));
 
   // Sorting (ID, index) pairs finds duplicates in O(N log N) without a hash table of N entries;
   // report the pair whose later particle comes first in the file.
@@ -38,7 +38,7 @@ void ParticleChecks::ids_valid(const std::string& dataset) const {
     }
   }
   if (second < ids_.size())
-    fail(dataset, fmt::format("particles {} and {} both have ID {}", first, second, ids_[second]));
+    fail(dataset, fmt::format("particles {} and {} both have ID {}", first_ + first, first_ + second, ids_[second]));
 }
 
 void ParticleChecks::finite(const std::string& dataset,

@@ -11,8 +11,9 @@ namespace sphtask::io::detail {
 
 class ParticleChecks {
  public:
-  ParticleChecks(const std::string& path, const std::vector<std::int64_t>& ids)
-      : path_(path), ids_(ids) {}
+  // ids: of the particles first, first + 1, ... of the file (messages name them so).
+  ParticleChecks(const std::string& path, const std::vector<std::int64_t>& ids, std::size_t first = 0)
+      : path_(path), ids_(ids), first_(first) {}
 
   // IDs >= 0 and all different.
   void ids_valid(const std::string& dataset) const;
@@ -34,6 +35,7 @@ class ParticleChecks {
 
   const std::string& path_;
   const std::vector<std::int64_t>& ids_;
+  std::size_t first_;
 };
 
 }  // namespace sphtask::io::detail

@@ -23,14 +23,19 @@ Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
 Engine& Engine::operator=(Engine&&) noexcept = default;
 
+// Across ranks each reads its share of the particles (a rank holds only what its blocks need
+// once sorted; duplicate IDs between shares are looked for together).
 Engine Engine::from_file(const std::string& path, const Config& config, const Communicator& comm) {
+  const tasks::Comm ranks = detail::comm_of(comm);
   io::InitialConditions ic;
   try {
-    ic = io::read_ic(path);
+    ic = io::read_ic(path, ranks.rank(), ranks.size());
+    if (!ranks.alone())
+      if (const auto r = ranks.first_repeat(ic.id, ic.first)) io::fail_repeated_id(ic, r->first, r->second, r->value);
   } catch (const io::InputError& e) {
     throw input_error(e.what());
   }
-  return Engine(std::make_unique<Impl>(config, std::move(ic), true, detail::comm_of(comm)));
+  return Engine(std::make_unique<Impl>(config, std::move(ic), true, ranks));
 }
 
 Engine Engine::from_arrays(const ParticleArrays& arrays, const Config& config, const Communicator& comm) {

@@ -56,7 +56,7 @@ struct EngineState {
     if (ic.other_particles > 0)
       notices.push_back(fmt::format("{}: {} particles of types 1-5 (dark matter, stars, ...) are not read: sphtask "
                                     "evolves the gas (PartType0, {} particles) only",
-                                    ic.path, ic.other_particles, ic.n));
+                                    ic.path, ic.other_particles, ic.total));
     guarded([&] {
       solver = refused_as_input([&] { return tasks::make_hydro_solver(detail::particles_from_ic(std::move(ic)), params); });
       if (initialise) dt_next = solver->initialise().dt_next;

@@ -26,7 +26,7 @@ io::InitialConditions ic_from_arrays(const ParticleArrays& a) {
   ic.dimension = a.dimension;
   ic.box = a.box;
   ic.time = a.time;
-  ic.n = n;
+  ic.n = ic.total = n;
   for (int d = 0; d < 3; ++d) {
     ic.x[d].resize(n);
     ic.v[d].resize(n);
@@ -67,6 +67,10 @@ tasks::InitialParticles particles_from_ic(io::InitialConditions ic) {
   p.id = std::move(ic.id);
   p.thermal = std::move(ic.u);
   p.entropy_given = ic.entropy_given;
+  if (ic.n != ic.total) {  // one rank's share
+    p.first = ic.first;
+    p.total = ic.total;
+  }
   return p;
 }
 

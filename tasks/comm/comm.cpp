@@ -241,4 +241,56 @@ std::vector<std::int64_t> Comm::sum(std::vector<std::int64_t> mine) const {
   return out;
 }
 
+// Each value goes to the rank of its remainder, which sorts what it gets; the ranks' best pairs
+// are then compared (O(N / ranks) a rank).
+std::optional<Comm::Repeat> Comm::first_repeat(const std::vector<std::int64_t>& values, std::uint64_t first) const {
+  const int R = size_;
+  auto bucket = [R](std::int64_t v) { return static_cast<int>(((v % R) + R) % R); };
+  std::vector<std::vector<std::int64_t>> out(R);  // value, place pairs
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::vector<std::int64_t>& o = out[bucket(values[k])];
+    o.push_back(values[k]);
+    o.push_back(static_cast<std::int64_t>(first + k));
+  }
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(R) * R, 0);
+  for (int q = 0; q < R; ++q) counts[static_cast<std::size_t>(rank_) * R + q] = static_cast<std::int64_t>(out[q].size());
+  counts = sum(std::move(counts));
+  std::vector<Bytes> send(R), recv(R);
+  for (int q = 0; q < R; ++q) {
+    send[q].resize(out[q].size() * sizeof(std::int64_t));
+    std::memcpy(send[q].data(), out[q].data(), send[q].size());
+    recv[q].resize(static_cast<std::size_t>(counts[static_cast<std::size_t>(q) * R + rank_]) * sizeof(std::int64_t));
+  }
+  exchange(send, recv);
+  std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
+  for (const Bytes& b : recv)
+    for (std::size_t at = 0; at < b.size(); at += 2 * sizeof(std::int64_t)) {
+      std::int64_t v[2];
+      std::memcpy(v, b.data() + at, sizeof(v));
+      pairs.emplace_back(v[0], v[1]);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  constexpr std::int64_t none = std::numeric_limits<std::int64_t>::max();
+  std::int64_t best[3] = {none, 0, 0};  // second place, first place, value
+  for (std::size_t k = 1; k < pairs.size(); ++k)
+    if (pairs[k].first == pairs[k - 1].first && pairs[k].second < best[0]) {
+      best[0] = pairs[k].second;
+      best[1] = pairs[k - 1].second;
+      best[2] = pairs[k].first;
+    }
+  Bytes mine(sizeof(best));
+  std::memcpy(mine.data(), best, sizeof(best));
+  std::optional<Repeat> found;
+  std::int64_t second = none;
+  for (const Bytes& theirs : allgather(mine)) {
+    std::int64_t b[3];
+    std::memcpy(b, theirs.data(), sizeof(b));
+    if (b[0] < second) {
+      second = b[0];
+      found = Repeat{b[2], static_cast<std::uint64_t>(b[1]), static_cast<std::uint64_t>(b[0])};
+    }
+  }
+  return found;
+}
+
 }  // namespace sphtask::tasks

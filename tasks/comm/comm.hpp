@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,14 @@ class Comm {
   std::vector<double> minimum(std::vector<double> mine) const;
   // Each entry's sum over the ranks (integers: exact).
   std::vector<std::int64_t> sum(std::vector<std::int64_t> mine) const;
+  // Of values held across the ranks (this rank's are those at places first, first + 1, ... of
+  // the whole), a value held twice: of all such pairs of places, the one whose later place comes
+  // first, as one rank sorting the whole would find it. Every rank gets the same answer.
+  struct Repeat {
+    std::int64_t value;
+    std::uint64_t first, second;
+  };
+  std::optional<Repeat> first_repeat(const std::vector<std::int64_t>& values, std::uint64_t first) const;
   // Ends every rank of the run with this exit code (MPI_Abort).
   [[noreturn]] void abort(int code) const;
   // Called by a rank that fails: whether every rank of MPI_COMM_WORLD called it within `seconds`

@@ -71,7 +71,7 @@ template <class S> double widest_cells(const SolverState<S>& st) {
 // The particles this rank speaks for: across ranks, once spread, those of its own blocks (its
 // halo copies are its neighbours'); otherwise every particle it holds.
 template <class S, class Fn> void for_each_own(const SolverState<S>& st, Fn&& fn) {
-  if (!st.spread) {
+  if (!st.spread || !st.grid) {  // (before the first sort a rank's share is its own)
     for (std::size_t i = 0; i < st.p.size(); ++i) fn(i);
     return;
   }
@@ -129,16 +129,13 @@ template <class S> void limit_initial_h(SolverState<S>& st) {
   constexpr int D = SolverState<S>::D;
   constexpr double gamma_K = physics::kernel_gamma<typename S::Kernel>;
   double volume = 1, smallest = std::numeric_limits<double>::infinity();
+  const std::vector<double> range = st.prm.periodic ? std::vector<double>{} : coordinate_range(st);
   for (int d = 0; d < D; ++d) {
-    double extent = st.prm.box[d];
-    if (!st.prm.periodic) {
-      const auto [lo, hi] = std::minmax_element(st.p.x[d].begin(), st.p.x[d].end());
-      extent = *hi - *lo;
-    }
+    const double extent = st.prm.periodic ? st.prm.box[d] : -range[D + d] - range[d];
     volume *= extent;
     smallest = std::min(smallest, st.prm.box[d]);
   }
-  double cap = volume > 0 ? st.prm.eta * std::pow(1000 * volume / static_cast<double>(st.p.size()), 1.0 / D)
+  double cap = volume > 0 ? st.prm.eta * std::pow(1000 * volume / static_cast<double>(st.total_particles), 1.0 / D)
                           : std::numeric_limits<double>::infinity();
   if (st.prm.periodic) cap = std::min(cap, smallest / (gamma_K * st.prm.cell_margin));
   for (double& h : st.p.h) h = std::min(h, cap);

@@ -73,6 +73,9 @@ struct InitialParticles {
   std::vector<std::int64_t> id;
   Column thermal;              // internal energy u per unit mass, or the entropy A if entropy_given
   bool entropy_given = false;
+  // Across ranks, one rank's share: these are particles first .. first + size - 1 of total (0:
+  // they are every particle, on every rank).
+  std::size_t first = 0, total = 0;
 };
 
 struct StepReport {

@@ -29,6 +29,11 @@ template <class S> BeforeSort before_sort(const SolverState<S>& st) {
   BeforeSort w;
   w.block.resize(st.p.size());
   w.own.resize(st.p.size());
+  if (!st.grid) {  // a share of the IC: all the rank's own, kept by no other rank
+    std::fill(w.own.begin(), w.own.end(), 1);
+    w.keepers.resize(1);
+    return w;
+  }
   for (int b = 0; b < st.grid->num_blocks(); ++b)
     for (std::uint32_t i = st.grid->block_begin(b); i < st.grid->block_end(b); ++i) {
       w.block[i] = static_cast<std::uint32_t>(b);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -56,6 +57,22 @@ template <class S> class Solver final : public HydroSolver {
     st_.clock.tick = physics::tick_for(first_step_estimate());
   }
 
+  // Across ranks, reading an IC file: this rank holds the particles first .. first + size() - 1
+  // of total until the first sort gives each rank its blocks (after take_initial()).
+  void hold_share(std::size_t first, std::size_t total) {
+    if (st_.prm.comm.alone()) return;
+    st_.total_particles = total;
+    // The columns every rank allocated (one whose share is empty cannot tell).
+    std::vector<std::int64_t> held;
+    for (std::uint8_t h : allocated_columns(st_.p)) held.push_back(h);
+    held = st_.prm.comm.sum(std::move(held));
+    st_.held.clear();
+    for (std::int64_t h : held) st_.held.push_back(h > 0);
+    st_.place.resize(st_.p.size());
+    std::iota(st_.place.begin(), st_.place.end(), std::uint64_t{first});
+    st_.spread = true;
+  }
+
   // A checkpoint's state (restore_hydro_solver()).
   void restore(const Checkpoint& state) {
     restore_checkpoint(st_, state);
@@ -69,7 +86,7 @@ template <class S> class Solver final : public HydroSolver {
   StepReport initialise() override {
     StepContext& ctx = st_.ctx;
     limit_initial_h(st_);
-    double h_max = *std::max_element(st_.p.h.begin(), st_.p.h.end());
+    double h_max = largest_h();
     for (int attempt = 0;; ++attempt) {
       const double width = gamma_K * h_max * st_.prm.cell_margin;
       regrid(width);
@@ -98,7 +115,7 @@ template <class S> class Solver final : public HydroSolver {
 
   void prepare() override {
     limit_initial_h(st_);
-    regrid(gamma_K * *std::max_element(st_.p.h.begin(), st_.p.h.end()) * st_.prm.cell_margin);
+    regrid(gamma_K * largest_h() * st_.prm.cell_margin);
   }
 
   StepReport step(double t_limit, std::int64_t step, bool record) override {
@@ -219,7 +236,7 @@ template <class S> class Solver final : public HydroSolver {
       st_.domain = partition(st_, block_weights(st_, sizes));
       if (!st_.domain.alone()) spread_out(st_);
     } else {
-      refresh_changed_halo(st_);  // (the halo copies a rank keeps are current)
+      if (st_.grid) refresh_changed_halo(st_);  // (the halo copies a rank keeps are current)
       const BeforeSort was = before_sort(st_);
       graph_.reset();
       new_grid(st_, min_width);
@@ -389,7 +406,15 @@ template <class S> class Solver final : public HydroSolver {
     st_.active_before = st_.ctx.block_active;
   }
 
-  // An estimate of the first Courant step from the initial conditions, to place the tick.
+  // Over every rank's particles.
+  double largest_h() const {
+    double h = 0;
+    for (double hi : st_.p.h) h = std::max(h, hi);
+    return -st_.prm.comm.minimum({-h})[0];
+  }
+
+  // An estimate of the first Courant step from the initial conditions, to place the tick (over
+  // every rank's particles).
   double first_step_estimate() const {
     double dt = std::numeric_limits<double>::infinity();
     const double g = st_.prm.gamma;
@@ -399,6 +424,7 @@ template <class S> class Solver final : public HydroSolver {
       for (int d = 0; d < D; ++d) v += st_.p.v[d][i] * st_.p.v[d][i];
       dt = std::min(dt, gamma_K * st_.prm.cfl * st_.p.h[i] / (c + std::sqrt(v) + 1e-300));
     }
+    dt = st_.prm.comm.minimum({dt})[0];
     return std::isfinite(dt) ? dt : 1.0;
   }
 

@@ -57,7 +57,7 @@ template <template <class> class Scheme>
 std::unique_ptr<HydroSolver> make_solver(InitialParticles ip, const HydroParams& params) {
   return with_kernel(params, [&]<class K>() -> std::unique_ptr<HydroSolver> {
     Scheme<K>::check(params);
-    check_neighbours<K>(params, ip.m.size());
+    check_neighbours<K>(params, ip.total ? ip.total : ip.m.size());
     // The initial arrays move in; only the other fields are allocated (no second copy).
     typename Scheme<K>::Store p;
     for (int d = 0; d < 3; ++d) {
@@ -70,6 +70,7 @@ std::unique_ptr<HydroSolver> make_solver(InitialParticles ip, const HydroParams&
     p.id = std::move(ip.id);
     auto solver = std::make_unique<Solver<Scheme<K>>>(std::move(p), params);
     solver->take_initial(std::move(ip.thermal), ip.entropy_given);
+    if (ip.total) solver->hold_share(ip.first, ip.total);
     return solver;
   });
 }

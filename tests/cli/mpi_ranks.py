@@ -12,9 +12,11 @@ usage: mpi_ranks.py SPHTASK_BIN
    it to the end, and its last snapshot equals the uninterrupted lone run's. SIGTERM to mpirun
    (which passes it to every rank) mid-run: one checkpoint, the "stopped" message, and a restart
    at 4 ranks ends in the same bits.
-3. Bad input: the same bad IC on every rank gives exit 2 and one error line (rank 0's) naming the
-   file, dataset and particle; a bad IC on rank 1 alone (mpirun's MPMD form, another -i for the
-   second rank) gives exit 2 and one line naming rank 1. Neither leaves an output directory.
+3. Bad input (each rank reads its share of the particles, rank r the r-th of R): a file every
+   rank finds bad (a missing dataset; two particles of different shares with one ID) gives exit 2
+   and one error line, rank 0's, as one rank would word it; a bad value in one rank's share gives
+   exit 2 and one line naming that rank, the file, dataset and particle (rank 0's share; rank 1's
+   in a file only rank 1 reads, mpirun's MPMD form). None leaves an output directory.
 Skipped (77) where mpirun is not installed.
 """
 import glob
@@ -140,28 +142,48 @@ def main():
             if r.returncode or diff:
                 failures.append(f"restart at 4 ranks after SIGTERM: exit {r.returncode}, differs: {diff}")
 
-        # Bad input: on every rank, then on rank 1 alone.
-        bad = os.path.join(tmp, "bad.hdf5")
-        shutil.copy(box, bad)
-        with h5py.File(bad, "r+") as f:
-            m = f["PartType0/Masses"][()]
-            m[7] = -1.0
-            f["PartType0/Masses"][...] = m
-        for label, cmd, who in (
-                ("on every rank", mpirun(2, [sph, "-i", bad, "--steps", "2", "-t", "1", "-o", os.path.join(tmp, "b1")]),
-                 "sphtask: error: "),
-                ("on rank 1", [shutil.which("mpirun"), "-np", "1", sph, "-i", box, "--steps", "2", "-t", "1", "-o",
-                               os.path.join(tmp, "b2"), ":", "-np", "1", sph, "-i", bad, "--steps", "2", "-t", "1",
-                               "-o", os.path.join(tmp, "b2")], "sphtask: error (rank 1 of 2): ")):
+        # Bad input, every rank's or one rank's (2 ranks: rank 0 reads particles 0 .. n/2 - 1).
+        def damaged(name, change):
+            path = os.path.join(tmp, name + ".hdf5")
+            shutil.copy(box, path)
+            with h5py.File(path, "r+") as f:
+                change(f)
+            return path
+
+        def set_value(dataset, index, value):
+            def change(f):
+                a = f[dataset][()]
+                a[index] = value
+                f[dataset][...] = a
+            return change
+
+        with h5py.File(box) as f:
+            n = f["PartType0/Masses"].shape[0]
+            id0 = int(f["PartType0/ParticleIDs"][0])
+        missing = damaged("missing", lambda f: f.__delitem__("PartType0/SmoothingLength"))
+        twice = damaged("twice", set_value("PartType0/ParticleIDs", n - 1, id0))
+        low = damaged("low", set_value("PartType0/Masses", 7, -1.0))
+        high = damaged("high", set_value("PartType0/Masses", n - 8, -1.0))
+        out = os.path.join(tmp, "b")
+        for label, cmd, who, words in (
+                ("a missing dataset", mpirun(2, [sph, "-i", missing, "--steps", "2", "-t", "1", "-o", out]),
+                 "sphtask: error: ", ["missing.hdf5", "/PartType0/SmoothingLength", "missing dataset"]),
+                ("one ID in two shares", mpirun(2, [sph, "-i", twice, "--steps", "2", "-t", "1", "-o", out]),
+                 "sphtask: error: ", ["twice.hdf5", "/PartType0/ParticleIDs", f"particles 0 and {n - 1} both have ID"]),
+                ("a bad mass in rank 0's share", mpirun(2, [sph, "-i", low, "--steps", "2", "-t", "1", "-o", out]),
+                 "sphtask: error (rank 0 of 2): ", ["low.hdf5", "/PartType0/Masses", "particle 7 "]),
+                ("a bad mass in rank 1's share of its own file",
+                 [shutil.which("mpirun"), "-np", "1", sph, "-i", box, "--steps", "2", "-t", "1", "-o", out, ":",
+                  "-np", "1", sph, "-i", high, "--steps", "2", "-t", "1", "-o", out],
+                 "sphtask: error (rank 1 of 2): ", ["high.hdf5", "/PartType0/Masses", f"particle {n - 8} "])):
             r = run(cmd)
             lines = [ln for ln in r.stderr.splitlines() if ln.startswith("sphtask: error")]
-            ok = (r.returncode == 2 and len(lines) == 1 and lines[0].startswith(who) and "bad.hdf5" in lines[0]
-                  and "/PartType0/Masses" in lines[0] and "particle 7" in lines[0])
+            ok = r.returncode == 2 and len(lines) == 1 and lines[0].startswith(who) and all(w in lines[0] for w in words)
             if not ok:
-                failures.append(f"bad input {label}: exit {r.returncode}, error lines {lines}")
-            for d in ("b1", "b2"):
-                if os.path.exists(os.path.join(tmp, d)):
-                    failures.append(f"bad input {label}: {d} was created")
+                failures.append(f"bad input, {label}: exit {r.returncode}, error lines {lines}")
+            if os.path.exists(out):
+                failures.append(f"bad input, {label}: {out} was created")
+                shutil.rmtree(out, ignore_errors=True)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     for f in failures:
