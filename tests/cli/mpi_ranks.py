@@ -21,6 +21,7 @@ Skipped (77) where mpirun is not installed.
 """
 import glob
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -141,6 +142,26 @@ def main():
             diff = differences(sorted(glob.glob(os.path.join(lone, "snapshot_*.hdf5")))[-1], last)
             if r.returncode or diff:
                 failures.append(f"restart at 4 ranks after SIGTERM: exit {r.returncode}, differs: {diff}")
+
+        # Memory: a rank holds its own blocks and their halo, not every particle. A 40^3 box has
+        # 8^3 blocks; at 4 ranks each holds a quarter of them and a halo one block deep, so its
+        # particle arrays must be smaller than the lone run's (a store of every particle on
+        # every rank would be exactly as large).
+        big = os.path.join(tmp, "big.hdf5")
+        subprocess.run([PY, os.path.join(ICS, "make_box.py"), "--dim", "3", "--n", "40", "-o", big],
+                       check=True, capture_output=True)
+
+        def arrays_mib(output, pattern):
+            return [float(m) for m in re.findall(pattern, output)]
+        lone = run([sph, "-i", big, "--steps", "2", "-t", "1", "-o", os.path.join(tmp, "big1")])
+        split = run(mpirun(4, [sph, "-i", big, "--steps", "2", "-t", "1", "-o", os.path.join(tmp, "big4")]))
+        whole = arrays_mib(lone.stdout, r"particle arrays ([0-9.]+) MiB")
+        ranks = arrays_mib(split.stdout, r"rank \d of 4: .*particle arrays ([0-9.]+) MiB")
+        if lone.returncode or split.returncode or len(whole) != 1 or len(ranks) != 4 or max(ranks) >= whole[0]:
+            failures.append(f"memory at 4 ranks: exit {lone.returncode}, {split.returncode}; particle arrays "
+                            f"{ranks} MiB a rank against {whole} MiB alone")
+        else:
+            print(f"particle arrays at 4 ranks: {ranks} MiB a rank, {whole[0]} MiB alone")
 
         # Bad input, every rank's or one rank's (2 ranks: rank 0 reads particles 0 .. n/2 - 1).
         def damaged(name, change):
