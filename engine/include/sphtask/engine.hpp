@@ -262,9 +262,11 @@ SPHTASK_API bool may_change_on_restart(std::string_view key);
 SPHTASK_API std::vector<std::string> changed_parameters(const Scene& a, const Scene& b);
 
 // Across ranks (a Communicator of several), every rank makes the same calls in the same order:
-// construction, step(), run(), and the reads of the whole state (field(), totals(),
-// write_snapshot(), write_checkpoint()) are collective. Every rank holds every particle; rank 0
-// writes the files.
+// construction, step(), run(), and the reads of the whole state (field(), ids(), totals(),
+// write_snapshot(), write_checkpoint()) are collective. Between steps a rank holds its own blocks
+// and their halo; field() and ids() then give every particle on every rank (in the order one
+// rank would hold them) until the next step, and rank 0 writes the files. from_file() reads each
+// rank's share of the file; from_arrays() takes every particle on every rank.
 class SPHTASK_API Engine {
  public:
   static Engine from_file(const std::string& path, const Config& config = {}, const Communicator& comm = {});
