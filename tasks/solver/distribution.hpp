@@ -12,7 +12,8 @@
 //   after the ghost    the active halo particles (h, rho, the force inputs)
 //   before collect     every block's slot (the next step's end, the reports), to every rank
 //   at a sort          each rank's own particles, to the ranks that keep their new blocks
-//   for an output, a checkpoint or a diagnostic: every particle to every rank (gather_whole)
+//   for an output, a checkpoint or a diagnostic: every particle to rank 0 or to every rank
+//                      (whole_order.hpp)
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -115,6 +116,13 @@ inline std::vector<std::uint32_t> index_range(std::size_t begin, std::size_t end
   return out;
 }
 
+// Each block's particles where a rank holds every particle (before the particles are spread).
+template <class S> std::vector<double> block_sizes(const SolverState<S>& st) {
+  std::vector<double> n;
+  for (int b = 0; b < st.grid->num_blocks(); ++b) n.push_back(st.grid->block_end(b) - st.grid->block_begin(b));
+  return n;
+}
+
 // After the ghost: the particles it changed in the halo, the active ones of active blocks (h, rho,
 // the force inputs). Both sides know which they are: a halo copy's drift marks the same ones active.
 // Their blocks' tree supports then follow the new h (the force loop prunes with them).
@@ -187,91 +195,6 @@ template <class S> void refresh_changed_halo(SolverState<S>& st) {
     unpack_records(st, marked, recv[q], at);
   }
   std::fill(st.needed_before.begin(), st.needed_before.end(), 0);  // every halo copy is current
-}
-
-// Every rank's buffer, in rank order, on rank 0 (and empty elsewhere) or on every rank. To rank 0
-// one message from each rank (an MPI_Gatherv would have to fit every rank's in one count).
-inline std::vector<Bytes> collect(const Comm& comm, Bytes mine, bool everywhere) {
-  if (everywhere) return comm.allgather(mine);
-  const int R = comm.size();
-  std::vector<Bytes> send(R), recv(R);
-  std::vector<std::uint8_t> to(R, 0), from(R, comm.rank() == 0);
-  from[0] = 0;
-  if (comm.rank() != 0) {
-    send[0] = std::move(mine);
-    to[0] = 1;
-  }
-  comm.exchange_unsized(send, recv, to, from);
-  if (comm.rank() == 0) recv[0] = std::move(mine);
-  return recv;
-}
-
-// What one rank holding every particle would hold: every particle, block after block from its
-// owner, in `whole` (a store with the fields of st.p); and its cells' particle ranges and trees
-// as CellGrid::ranges() gives them (a checkpoint saves them). On rank 0, or on every rank if
-// `everywhere` (collective); returns whether this rank got them.
-template <class S>
-bool gather_whole(SolverState<S>& st, typename S::Store& whole, std::vector<std::uint32_t>& ranges, bool everywhere) {
-  const Domain& d = st.domain;
-  const CellGrid<SolverState<S>::D>& grid = *st.grid;
-  // Each cell of an own block: its particles' count, its nodes' count, then its nodes relative to
-  // the cell (particles from its first, children from its root).
-  std::vector<std::uint32_t> trees;
-  Bytes records;
-  for (int b : d.owned[d.rank]) {
-    pack_records(st, index_range(grid.block_begin(b), grid.block_end(b)), records);
-    for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
-      const std::uint32_t first = grid.cell_begin(c), root = grid.root(c), nodes = grid.root(c + 1) - root;
-      trees.insert(trees.end(), {grid.cell_end(c) - first, nodes});
-      for (std::uint32_t k = root; k < root + nodes; ++k) {
-        const TreeNode& t = grid.node(k);
-        trees.insert(trees.end(),
-                     {t.begin - first, t.end - first, t.children ? t.first_child - root : t.first_child, t.children});
-      }
-    }
-  }
-  Bytes tree_bytes(trees.size() * sizeof(std::uint32_t));
-  std::memcpy(tree_bytes.data(), trees.data(), tree_bytes.size());
-  const std::vector<Bytes> all_trees = collect(st.prm.comm, std::move(tree_bytes), everywhere);
-  const std::vector<Bytes> all_records = collect(st.prm.comm, std::move(records), everywhere);
-  if (!everywhere && d.rank != 0) return false;
-  // The trees, block after block, give every cell's and block's place in the whole order.
-  const int cells = grid.num_cells();
-  std::vector<std::uint32_t> start(cells + 1, 0), root(cells + 1, 0), nodes;
-  std::vector<std::size_t> cursor(d.ranks, 0);
-  auto next = [&](int q) {
-    std::uint32_t v;
-    std::memcpy(&v, all_trees[q].data() + sizeof(v) * cursor[q]++, sizeof(v));
-    return v;
-  };
-  std::vector<std::uint32_t> block_first(grid.num_blocks() + 1, 0);
-  for (int b = 0; b < grid.num_blocks(); ++b) {
-    const int q = d.owner[b];
-    block_first[b] = start[grid.block_first_cell(b)];
-    for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
-      const std::uint32_t count = next(q), n_nodes = next(q);
-      root[c] = static_cast<std::uint32_t>(nodes.size() / 4);
-      for (std::uint32_t k = 0; k < n_nodes; ++k) {
-        const std::uint32_t begin = next(q), end = next(q), child = next(q), children = next(q);
-        nodes.insert(nodes.end(), {begin + start[c], end + start[c], children ? child + root[c] : child, children});
-      }
-      start[c + 1] = start[c] + count;
-    }
-  }
-  block_first.back() = start.back();
-  root.back() = static_cast<std::uint32_t>(nodes.size() / 4);
-  ranges = start;
-  ranges.insert(ranges.end(), root.begin(), root.end());
-  ranges.insert(ranges.end(), nodes.begin(), nodes.end());
-  // The particles: each rank's blocks in the order it packed them.
-  renew_held(whole, st.held, start.back());
-  const std::vector<Column*> columns = held_columns(whole, st.held);
-  std::vector<std::size_t> at(d.ranks, 0);
-  for (int b = 0; b < grid.num_blocks(); ++b) {
-    const int q = d.owner[b];
-    at[q] = unpack_records(whole, columns, index_range(block_first[b], block_first[b + 1]), all_records[q], at[q]);
-  }
-  return true;
 }
 
 // The busiest rank's work over the mean, minus one (0: balanced).

@@ -120,6 +120,13 @@ template <class S> bool inside_region(const SolverState<S>& st) {
   return true;
 }
 
+// The largest h of every rank's particles.
+template <class S> double largest_h(const SolverState<S>& st) {
+  double h = 0;
+  for (double hi : st.p.h) h = std::max(h, hi);
+  return -st.prm.comm.minimum({-h})[0];
+}
+
 // The IC's smoothing lengths are a first guess: values above the h of a region 1000 times less
 // dense than the mean, eta (1000 V/N)^(1/D), or above what one cell of a periodic box can serve, are
 // lowered to it (the h iteration finds the real h from there; the test problems lie well inside:

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tasks/graph/parallel_loop.hpp"
+#include "tasks/graph/task_graph.hpp"
 #include "tasks/schemes/scheme.hpp"
 #include "tasks/solver/solver_state.hpp"
 
@@ -84,6 +85,34 @@ template <class S> std::vector<OutputField> snapshot_fields(const SolverState<S>
   };
   for (OutputField& f : st.scheme.snapshot_fields()) out.push_back(std::move(f));
   out.push_back({"ParticleIDs", "Unique IDs of the particles", {}, 1, {}, p.id.data(), {}});
+  return out;
+}
+
+template <class S> GridInfo grid_info(const SolverState<S>& st) {
+  GridInfo g;
+  for (int d = 0; d < SolverState<S>::D; ++d) {
+    g.cells[d] = st.grid->cells_per_dim()[d];
+    g.blocks[d] = st.grid->blocks_per_dim()[d];
+  }
+  g.cell_width = st.grid->min_cell_width();
+  g.pair_tasks = st.grid->pair_tasks().size();
+  g.graph_builds = st.graph_builds;
+  g.repartitions = st.repartitions;
+  return g;
+}
+
+// The particles each node of the graph updates (a pair task: those of the blocks it touches).
+template <class S> std::vector<std::size_t> node_particles(const SolverState<S>& st, const TaskGraph& graph) {
+  std::vector<std::size_t> out;
+  for (const GraphNode& n : graph.nodes()) {
+    std::size_t count = 0;
+    if (n.index >= 0 && graph.shapes()[n.kind] == PhaseShape::pairs) {
+      for (int b : st.grid->pair_tasks()[n.index].touched) count += st.grid->block_end(b) - st.grid->block_begin(b);
+    } else if (n.index >= 0) {
+      count = st.grid->block_end(n.index) - st.grid->block_begin(n.index);
+    }
+    out.push_back(count);
+  }
   return out;
 }
 

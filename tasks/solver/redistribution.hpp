@@ -14,6 +14,7 @@
 
 #include "tasks/graph/parallel_loop.hpp"
 #include "tasks/solver/distribution.hpp"
+#include "tasks/solver/grid_policy.hpp"
 
 namespace sphtask::tasks {
 
@@ -96,18 +97,12 @@ template <class S> void spread_out(SolverState<S>& st) {
   number_particles(st);
 }
 
-// The sorts' scratch column, kept from one sort to the next (as the exchanges' buffers are:
-// SolverState::buffers()).
-struct SortBuffers {
-  Column scratch;
-};
-
 // After a sort into new blocks (to[i]: particle i's) or a new partition (st.domain): a rank keeps
 // the particles it holds whose new blocks it keeps, and gets from their owners those it did not
 // hold (whose old blocks it did not keep), all current (refresh_changed_halo() before the sort).
 // It then holds them ordered by place.
 template <class S>
-void move_to_keepers(SolverState<S>& st, const std::vector<std::int32_t>& to, const BeforeSort& was, SortBuffers& buf) {
+void move_to_keepers(SolverState<S>& st, const std::vector<std::int32_t>& to, const BeforeSort& was) {
   const Domain& d = st.domain;
   const int R = d.ranks;
   std::vector<std::vector<std::uint32_t>> out(R);  // out[rank]: what stays
@@ -167,13 +162,63 @@ void move_to_keepers(SolverState<S>& st, const std::vector<std::int32_t>& to, co
     for (int q = 0; q < R; ++q) offset[q] += incoming[q] * sizeof(T);
     col.swap(scratch);
   };
-  for (Column* c : held_columns(st.p, st.held)) gather(*c, buf.scratch);
+  for (Column* c : held_columns(st.p, st.held)) gather(*c, st.sort_scratch);
   st.p.for_each_integer_field([&](std::string_view, auto& col) {
     std::remove_reference_t<decltype(col)> scratch;
     gather(col, scratch);
   });
   st.place.resize(n);
   for (std::size_t k = 0; k < n; ++k) st.place[k] = items[k].place;
+}
+
+// A sort of spread particles into st.grid's cells (the same cells or new ones) and st.domain's
+// blocks: the moves, then the stable sort of what a rank holds, then the places.
+template <class S> void move_and_sort(SolverState<S>& st, const std::vector<std::int32_t>& to, const BeforeSort& was) {
+  move_to_keepers(st, to, was);
+  sort_particles(st);
+  number_particles(st);
+}
+
+// New cells at least min_width wide for spread particles (or a share of the IC), partitioned by
+// the particles their blocks get; the caller builds the graph.
+template <class S> void regrid_spread(SolverState<S>& st, double min_width) {
+  if (st.grid) refresh_changed_halo(st);  // (the halo copies a rank keeps are current)
+  const BeforeSort was = before_sort(st);
+  new_grid(st, min_width);
+  const std::vector<std::int32_t> to = destinations(st);
+  st.work.clear();
+  st.domain = partition(st, block_weights(st, destination_counts(st, to, was)));
+  move_and_sort(st, to, was);
+}
+
+// The same cells for spread particles, the blocks partitioned again first if their work has
+// become too unequal (DomainDecomposition:trigger); returns whether they were.
+template <class S> bool resort_spread(SolverState<S>& st) {
+  const BeforeSort was = before_sort(st);
+  const std::vector<std::int32_t> to = destinations(st);
+  const bool repartition = imbalance(st) > st.prm.repartition_trigger;
+  if (repartition) {
+    st.domain = partition(st, block_weights(st, destination_counts(st, to, was)));
+    st.work.assign(st.grid->num_blocks(), 0.0);
+    ++st.repartitions;
+  }
+  move_and_sort(st, to, was);
+  return repartition;
+}
+
+// Reading an IC file across ranks: this rank holds particles first .. first + size - 1 of total
+// (its share, all its own) until the first sort gives each rank its blocks.
+template <class S> void hold_share(SolverState<S>& st, std::size_t first, std::size_t total) {
+  st.total_particles = total;
+  // The columns any rank allocated (one whose share is empty cannot tell).
+  std::vector<std::int64_t> held;
+  for (std::uint8_t h : allocated_columns(st.p)) held.push_back(h);
+  held = st.prm.comm.sum(std::move(held));
+  st.held.clear();
+  for (std::int64_t h : held) st.held.push_back(h > 0);
+  st.place.resize(st.p.size());
+  std::iota(st.place.begin(), st.place.end(), std::uint64_t{first});
+  st.spread = true;
 }
 
 }  // namespace sphtask::tasks

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,6 +26,7 @@
 #include "tasks/solver/integrator_nodes.hpp"
 #include "tasks/solver/outputs.hpp"
 #include "tasks/solver/redistribution.hpp"
+#include "tasks/solver/whole_order.hpp"
 #include "tasks/solver/solver_state.hpp"
 
 namespace sphtask::tasks {
@@ -57,28 +57,15 @@ template <class S> class Solver final : public HydroSolver {
     st_.clock.tick = physics::tick_for(first_step_estimate());
   }
 
-  // Across ranks, reading an IC file: this rank holds the particles first .. first + size() - 1
-  // of total until the first sort gives each rank its blocks (after take_initial()).
+  // Across ranks, reading an IC file: this rank's share (after take_initial(); redistribution.hpp).
   void hold_share(std::size_t first, std::size_t total) {
-    if (st_.prm.comm.alone()) return;
-    st_.total_particles = total;
-    // The columns every rank allocated (one whose share is empty cannot tell).
-    std::vector<std::int64_t> held;
-    for (std::uint8_t h : allocated_columns(st_.p)) held.push_back(h);
-    held = st_.prm.comm.sum(std::move(held));
-    st_.held.clear();
-    for (std::int64_t h : held) st_.held.push_back(h > 0);
-    st_.place.resize(st_.p.size());
-    std::iota(st_.place.begin(), st_.place.end(), std::uint64_t{first});
-    st_.spread = true;
+    if (!st_.prm.comm.alone()) tasks::hold_share(st_, first, total);
   }
 
   // A checkpoint's state (restore_hydro_solver()).
   void restore(const Checkpoint& state) {
     restore_checkpoint(st_, state);
-    std::vector<double> sizes;
-    for (int b = 0; b < st_.grid->num_blocks(); ++b) sizes.push_back(st_.grid->block_end(b) - st_.grid->block_begin(b));
-    st_.domain = partition(st_, block_weights(st_, sizes));
+    st_.domain = partition(st_, block_weights(st_, block_sizes(st_)));
     if (!st_.domain.alone()) spread_out(st_);
     build_graph();
   }
@@ -86,7 +73,7 @@ template <class S> class Solver final : public HydroSolver {
   StepReport initialise() override {
     StepContext& ctx = st_.ctx;
     limit_initial_h(st_);
-    double h_max = largest_h();
+    double h_max = largest_h(st_);
     for (int attempt = 0;; ++attempt) {
       const double width = gamma_K * h_max * st_.prm.cell_margin;
       regrid(width);
@@ -115,7 +102,7 @@ template <class S> class Solver final : public HydroSolver {
 
   void prepare() override {
     limit_initial_h(st_);
-    regrid(gamma_K * largest_h() * st_.prm.cell_margin);
+    regrid(gamma_K * largest_h(st_) * st_.prm.cell_margin);
   }
 
   StepReport step(double t_limit, std::int64_t step, bool record) override {
@@ -176,14 +163,14 @@ template <class S> class Solver final : public HydroSolver {
   // Across ranks: every particle, in the whole order, on rank 0 or on every rank, until the next
   // step (a rank's own store waits aside).
   void synchronise(bool everywhere) override {
-    if (!st_.spread || gathered_ == (everywhere ? 2 : 1) || gathered_ == 2) return;
+    if (!st_.spread || gathered_ == Gathered::everywhere || (gathered_ == Gathered::root && !everywhere)) return;
     hold_own();
     Store whole{};
     if (gather_whole(st_, whole, whole_ranges_, everywhere)) {
       local_.emplace(std::move(st_.p));
       st_.p = std::move(whole);
     }
-    gathered_ = everywhere ? 2 : 1;
+    gathered_ = everywhere ? Gathered::everywhere : Gathered::root;
   }
 
   std::size_t size() const override { return st_.total_particles; }
@@ -195,82 +182,32 @@ template <class S> class Solver final : public HydroSolver {
   // What a rank holds while it steps (not the whole store of an output).
   std::size_t particle_bytes() const override { return local_ ? local_->bytes() : st_.p.bytes(); }
 
-  GridInfo grid_info() const override {
-    GridInfo g;
-    for (int d = 0; d < D; ++d) {
-      g.cells[d] = st_.grid->cells_per_dim()[d];
-      g.blocks[d] = st_.grid->blocks_per_dim()[d];
-    }
-    g.cell_width = st_.grid->min_cell_width();
-    g.pair_tasks = st_.grid->pair_tasks().size();
-    g.graph_builds = st_.graph_builds;
-    g.repartitions = st_.repartitions;
-    return g;
-  }
+  GridInfo grid_info() const override { return tasks::grid_info(st_); }
   const TaskGraph& graph() const override { return *graph_; }
-  std::vector<std::size_t> node_particles() const override {
-    std::vector<std::size_t> out;
-    for (const GraphNode& n : graph_->nodes()) {
-      std::size_t count = 0;
-      if (n.index >= 0 && graph_->shapes()[n.kind] == PhaseShape::pairs) {
-        for (int b : st_.grid->pair_tasks()[n.index].touched) count += st_.grid->block_end(b) - st_.grid->block_begin(b);
-      } else if (n.index >= 0) {
-        count = st_.grid->block_end(n.index) - st_.grid->block_begin(n.index);
-      }
-      out.push_back(count);
-    }
-    return out;
-  }
+  std::vector<std::size_t> node_particles() const override { return tasks::node_particles(st_, *graph_); }
 
  private:
-  // New cells. Before the first sort every rank sorts every particle (and then keeps its own
-  // blocks and their halo); after it each rank sends its own to the ranks that keep them now.
+  // New cells. Before the first sort every rank sorts every particle it holds (every one, and then
+  // keeps its own blocks and their halo); a spread rank sends its own where they are kept now.
   void regrid(double min_width) {
-    if (!st_.spread) {
-      graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
-      new_grid(st_, min_width);
-      sort_particles(st_);
-      st_.work.clear();
-      std::vector<double> sizes;
-      for (int b = 0; b < st_.grid->num_blocks(); ++b) sizes.push_back(st_.grid->block_end(b) - st_.grid->block_begin(b));
-      st_.domain = partition(st_, block_weights(st_, sizes));
-      if (!st_.domain.alone()) spread_out(st_);
+    graph_.reset();  // the old graph and cells go before the new ones are made (the run's peak of memory)
+    if (st_.spread) {
+      regrid_spread(st_, min_width);
     } else {
-      if (st_.grid) refresh_changed_halo(st_);  // (the halo copies a rank keeps are current)
-      const BeforeSort was = before_sort(st_);
-      graph_.reset();
       new_grid(st_, min_width);
-      const std::vector<std::int32_t> to = destinations(st_);
-      st_.work.clear();
-      st_.domain = partition(st_, block_weights(st_, destination_counts(st_, to, was)));
-      move_to_keepers(st_, to, was, sort_buffers_);
       sort_particles(st_);
-      number_particles(st_);
+      st_.work.clear();
+      st_.domain = partition(st_, block_weights(st_, block_sizes(st_)));
+      if (!st_.domain.alone()) spread_out(st_);
     }
     build_graph();
     settle_sort();
   }
 
-  // The same cells: across ranks the blocks are partitioned again first if their work has
-  // become too unequal.
+  // The same cells (across ranks, partitioned again first if the blocks' work has become too unequal).
   void resort() {
-    if (!st_.spread) {
-      sort_particles(st_);
-      settle_sort();
-      return;
-    }
-    const BeforeSort was = before_sort(st_);
-    const std::vector<std::int32_t> to = destinations(st_);
-    const bool repartition = imbalance(st_) > st_.prm.repartition_trigger;
-    if (repartition) {
-      st_.domain = partition(st_, block_weights(st_, destination_counts(st_, to, was)));
-      st_.work.assign(st_.grid->num_blocks(), 0.0);
-      ++st_.repartitions;
-    }
-    move_to_keepers(st_, to, was, sort_buffers_);
-    sort_particles(st_);
-    number_particles(st_);
-    if (repartition) localise_tasks();
+    if (!st_.spread) sort_particles(st_);
+    else if (resort_spread(st_)) localise_tasks();
     settle_sort();
   }
 
@@ -283,7 +220,7 @@ template <class S> class Solver final : public HydroSolver {
 
   // Back to this rank's own store after synchronise().
   void hold_own() {
-    gathered_ = 0;
+    gathered_ = Gathered::none;
     if (!local_) return;
     st_.p = std::move(*local_);
     local_.reset();
@@ -406,13 +343,6 @@ template <class S> class Solver final : public HydroSolver {
     st_.active_before = st_.ctx.block_active;
   }
 
-  // Over every rank's particles.
-  double largest_h() const {
-    double h = 0;
-    for (double hi : st_.p.h) h = std::max(h, hi);
-    return -st_.prm.comm.minimum({-h})[0];
-  }
-
   // An estimate of the first Courant step from the initial conditions, to place the tick (over
   // every rank's particles).
   double first_step_estimate() const {
@@ -462,8 +392,7 @@ template <class S> class Solver final : public HydroSolver {
   std::vector<PairTask<D>> local_tasks_;  // across ranks: pair_task()
   std::optional<Store> local_;             // across ranks, after synchronise(): this rank's own store
   std::vector<std::uint32_t> whole_ranges_;  // and the whole order's cell ranges (CellGrid::ranges())
-  int gathered_ = 0;                         // by synchronise(): 1 to rank 0, 2 to every rank
-  SortBuffers sort_buffers_;
+  enum class Gathered { none, root, everywhere } gathered_ = Gathered::none;  // by synchronise()
   std::unique_ptr<TaskGraph> graph_;
   mutable std::map<std::string, Column, std::less<>> derived_;  // storage behind field() of derived fields
 };

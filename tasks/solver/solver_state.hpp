@@ -56,6 +56,7 @@ template <class S> struct SolverState {
   // fresh page costs a fault at its first touch (new buffers made the 48^3 box's steps at 4 ranks
   // 1.6x as long).
   std::vector<Bytes> send_buffers, recv_buffers;
+  Column sort_scratch;                       // (redistribution.hpp's, kept for the same reason)
   std::pair<std::vector<Bytes>&, std::vector<Bytes>&> buffers() {
     send_buffers.resize(domain.ranks);
     recv_buffers.resize(domain.ranks);
