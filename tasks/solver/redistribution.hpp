@@ -136,16 +136,21 @@ void move_to_keepers(SolverState<S>& st, const std::vector<std::int32_t>& to, co
     std::uint64_t place;
     std::uint32_t from, index;
   };
+  // Each source's are in place order already (a store is, and a message keeps its order): runs
+  // to merge (a sort of them all took 10 ms a re-sort of Sedov 64^3's at 2 ranks).
   std::vector<Item> items;
+  auto by_place = [](const Item& a, const Item& b) { return a.place < b.place; };
   for (std::uint32_t i : out[d.rank]) items.push_back({st.place[i], static_cast<std::uint32_t>(R), i});
   for (int q = 0; q < R; ++q)
-    if (q != d.rank)
+    if (q != d.rank) {
+      const std::size_t run = items.size();
       for (std::size_t j = 0; j < incoming[q]; ++j) {
         std::uint64_t place;
         std::memcpy(&place, recv[q].data() + incoming[q] * record + j * sizeof(place), sizeof(place));
         items.push_back({place, static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(j)});
       }
-  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.place < b.place; });
+      std::inplace_merge(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(run), items.end(), by_place);
+    }
   const std::size_t n = items.size();
   // Column by column into a scratch column that then takes the column's place (a record is
   // column after column in its message: pack_records()).
