@@ -70,7 +70,7 @@ sphtask_cli_test(cli_restart restart.py)
 sphtask_cli_test(cli_hot_spots hot_spots.py)
 # Across MPI ranks: 1, 2 and 4 ranks (and 2 x 2 threads) give the same bits on a box with time bins,
 # Sod 3D and Sedov 3D; restarts at 2 and 4 ranks; bad input on every rank or on one: exit 2, one line.
-# (MPI builds only; sanitizer builds are built without MPI, whose library they would flag.)
-if(SPHTASK_MPI AND NOT SPHTASK_SANITIZE)
+# (MPI builds only, and not under ThreadSanitizer, which would mostly report OpenMPI's own threads.)
+if(SPHTASK_MPI AND NOT SPHTASK_SANITIZE STREQUAL "thread")
   sphtask_cli_test(cli_mpi_ranks mpi_ranks.py)
 endif()

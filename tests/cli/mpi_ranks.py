@@ -38,9 +38,13 @@ import budget  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ICS = os.path.join(HERE, "..", "..", "tools", "ics")
 PY = "/usr/bin/python3"
-# OpenMPI refuses root unless told, and more ranks than cores unless oversubscribed.
+# OpenMPI refuses root unless told, and more ranks than cores unless oversubscribed. Under
+# AddressSanitizer, LeakSanitizer is off for the ranks: what it finds there at exit is OpenMPI's
+# own (its plugins are unloaded by then, so no suppression can name them); every other test
+# checks this project's leaks.
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMPI_MCA_rmaps_base_oversubscribe="1",
+           ASAN_OPTIONS=":".join(filter(None, [os.environ.get("ASAN_OPTIONS"), "detect_leaks=0"])))
 
 
 def mpirun(ranks, args, **kw):
