@@ -134,7 +134,12 @@ def main():
         run([sph, *long, "-t", "2", "-o", lone], timeout=300).check_returncode()
         proc = subprocess.Popen(mpirun(2, [sph, *long, "-t", "1", "-o", split]), env=ENV,
                                 stderr=subprocess.PIPE, text=True)
-        time.sleep(1.5)
+        # Once the run is stepping (its first snapshot is written; a fixed wait could fall in
+        # MPI's start-up on a loaded machine, before the ranks handle signals).
+        deadline = time.monotonic() + budget.seconds(60)
+        while not os.path.exists(os.path.join(split, "snapshot_0000.hdf5")) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.2)
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=budget.seconds(120))
         checkpoints = glob.glob(os.path.join(split, "restart", "checkpoint_*.hdf5"))
