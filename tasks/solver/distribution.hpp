@@ -11,7 +11,8 @@
 //   before a fire      the halo particles the last fire updated or woke
 //   after the ghost    the active halo particles (h, rho, the force inputs)
 //   before collect     every block's slot (the next step's end, the reports), to every rank
-//   at a sort          each rank's own particles, to the ranks that keep their new blocks
+//   at a sort          each rank's own particles, to the ranks that keep their new blocks and
+//                      did not hold them (redistribution.hpp)
 //   for an output, a checkpoint or a diagnostic: every particle to rank 0 or to every rank
 //                      (whole_order.hpp)
 #include <algorithm>
@@ -51,20 +52,23 @@ template <class Store> std::vector<std::uint8_t> allocated_columns(const Store& 
   return held;
 }
 
+// Bytes per particle of the given columns and every integer field.
+template <class Store> std::size_t record_bytes(Store& p, const std::vector<Column*>& columns) {
+  std::size_t bytes = 8 * columns.size();
+  p.for_each_integer_field([&](std::string_view, auto& col) { bytes += sizeof(col[0]); });
+  return bytes;
+}
+
 // Bytes per particle of every held field (the same on every rank).
 template <class S> std::size_t particle_record_bytes(SolverState<S>& st) {
-  std::size_t bytes = 8 * held_columns(st.p, st.held).size();
-  st.p.for_each_integer_field([&](std::string_view, auto& col) { bytes += sizeof(col[0]); });
-  return bytes;
+  return record_bytes(st.p, held_columns(st.p, st.held));
 }
 
 // Every field of the particles `which` (ascending) of store p, column after column, appended to out.
 template <class Store>
 void pack_records(Store& p, const std::vector<Column*>& columns, std::span<const std::uint32_t> which, Bytes& out) {
   std::size_t at = out.size();
-  std::size_t record = 8 * columns.size();
-  p.for_each_integer_field([&](std::string_view, const auto& col) { record += sizeof(col[0]); });
-  out.resize(at + which.size() * record);
+  out.resize(at + which.size() * record_bytes(p, columns));
   auto put = [&](const auto& col) {
     for (std::uint32_t k : which) {
       std::memcpy(out.data() + at, &col[k], sizeof(col[k]));
