@@ -28,14 +28,19 @@ sphtask::Communicator world;
 bool root() { return world.rank() == 0; }
 
 // The first SIGINT, SIGTERM or SIGUSR1 asks the run to stop after the current step (with a
-// checkpoint); the handler then steps aside, so a second signal ends the process at once. SIGUSR1
-// is for MPI runs: mpirun passes it to every rank as it is, while its SIGTERM to the ranks is
-// followed by SIGKILL one second later (OpenMPI's odls_base_sigkill_timeout), often before a step
-// and a checkpoint are done.
+// checkpoint); a second signal, of any of the three, ends the process at once: the handler
+// restores that signal's default action and raises it again, which kills the process as soon as
+// the handler returns (the signal is blocked until then). SIGUSR1 is for MPI runs: mpirun passes it
+// to every rank as it is, while its SIGTERM to the ranks is followed by SIGKILL one second later
+// (OpenMPI's odls_base_sigkill_timeout), often before a step and a checkpoint are done.
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_signal(int sig) {
+  if (stop_signal != 0) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
   stop_signal = sig;
-  std::signal(sig, SIG_DFL);
 }
 
 struct Options {

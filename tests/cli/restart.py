@@ -5,10 +5,11 @@ usage: restart.py SPHTASK_BIN
 
 1. An uninterrupted run of the built-in Sod tube (res 20, 36,000 particles, to t = 0.08, snapshots
    every 0.02; a few seconds).
-2. The same run sent SIGTERM after about a second: it must finish the step, write a checkpoint,
+2. The same run sent SIGTERM half a second after its first snapshot: it must finish the step, write a checkpoint,
    say how to continue, and exit with code 5; `sphtask --restart DIR` (with another thread count)
    then finishes it, and every snapshot equals the uninterrupted run's bit for bit.
-3. Two SIGINTs in a row: the second ends the process at once (killed by the signal).
+3. Two SIGINTs in a row, or SIGUSR1 then SIGTERM: the second ends the process at once (killed by
+   that signal).
 No temporary (.tmp) file is left anywhere.
 """
 import glob
@@ -41,6 +42,17 @@ def same(a, b):
                    for k in ("Coordinates", "Velocities", "Densities", "SmoothingLengths", "Entropies", "ParticleIDs"))
 
 
+def wait_until_running(proc, out):
+    """Waits for the run's first snapshot: the stop-signal handlers are installed before the run
+    sets up, so from then on a signal is caught. (Under ASan the process takes 0.5-1 s to reach
+    main, and longer on a loaded machine: a signal sent after a fixed sleep could kill it first.)"""
+    deadline = time.monotonic() + budget.seconds(120)
+    while not os.path.exists(os.path.join(out, "snapshot_0000.hdf5")) and time.monotonic() < deadline:
+        if proc.poll() is not None:
+            return
+        time.sleep(0.02)
+
+
 def main():
     sph = sys.argv[1]
     tmp = tempfile.mkdtemp(prefix="sphtask_restart_")
@@ -51,7 +63,8 @@ def main():
 
         # Interrupted once: a checkpoint, exit code 5, then --restart finishes the run.
         proc = subprocess.Popen([sph, *ARGS, "-o", split, "-t", "2"], stderr=subprocess.PIPE, text=True)
-        time.sleep(1.0)
+        wait_until_running(proc, split)
+        time.sleep(0.5)  # a few steps in (the Release run takes ~2 s), so a snapshot or two precede the stop
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=budget.seconds(120))
         if proc.returncode != 5:
@@ -77,18 +90,21 @@ def main():
             print(f"restarted run: {len(snapshots(split))} snapshots, bitwise equal to the uninterrupted run: "
                   f"{not any('differs' in f for f in failures)}")
 
-        # Two signals: the second is not caught.
-        # (res 28: steps of ~0.1 s, so the second signal comes while the first step is finishing)
-        proc = subprocess.Popen([sph, "--default-res", "28", "--t-end", "0.08", "-q", "-o", os.path.join(tmp, "twice")],
-                                stderr=subprocess.DEVNULL)
-        time.sleep(1.5)
-        proc.send_signal(signal.SIGINT)
-        time.sleep(0.01)  # two signals sent at once would arrive as one
-        proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=budget.seconds(60))
-        if proc.returncode != -signal.SIGINT:
-            failures.append(f"two SIGINTs: exit code {proc.returncode}, expected -{int(signal.SIGINT)}")
-        print(f"two SIGINTs: exit code {proc.returncode}")
+        # Two signals, the same or not: the second is not caught. (res 28: steps of ~0.1 s, so the
+        # second signal comes while the first step is finishing)
+        for first, second in ((signal.SIGINT, signal.SIGINT), (signal.SIGUSR1, signal.SIGTERM)):
+            pair = f"{first.name} then {second.name}"
+            twice = os.path.join(tmp, "twice", first.name)
+            proc = subprocess.Popen([sph, "--default-res", "28", "--t-end", "0.08", "-q", "-o", twice],
+                                    stderr=subprocess.DEVNULL)
+            wait_until_running(proc, twice)
+            proc.send_signal(first)
+            time.sleep(0.01)  # two signals sent at once would arrive as one
+            proc.send_signal(second)
+            proc.wait(timeout=budget.seconds(60))
+            if proc.returncode != -second:
+                failures.append(f"{pair}: exit code {proc.returncode}, expected -{int(second)}")
+            print(f"{pair}: exit code {proc.returncode}")
 
         leftovers = glob.glob(os.path.join(tmp, "**", "*.tmp"), recursive=True)
         # A process killed by the second signal may be killed in the middle of a write.
