@@ -6,7 +6,9 @@
 # Reference: SWIFT's 3D figure (sedov_3d.yml): shock peak 4% short of R_shock at 262k particles.
 # IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.4 (30 neighbours in 2D, 124 in 3D), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
-# Tried, not kept (L1 rho at res 64 / 128; as landed 0.125 / 0.112, the Gadget-2 scheme 0.119 / 0.097):
+# L1 rho at res 64 / 128: 0.115 / 0.093 (the Gadget-2 scheme 0.119 / 0.097); 0.125 / 0.112 before the
+# reconstruction was turned down by the pair's pressure jump in shocks (equations.hpp, reconstruction_weight).
+# Tried, not kept (L1 rho at res 64 / 128, against 0.125 / 0.112 as landed then):
 #   the shock blend full at a quarter or an eighth of alpha's range: 0.124 / -, 0.124 / - (no change);
 #   eta 1.2: 0.118 / 0.120 (and Sod 3D res 16 0.039 against 0.015, Gresho 0.069 against 0.047);
 #   MAGMA2's closeness factor in the reconstruction (Rosswog 2020: a pair closer than the mean

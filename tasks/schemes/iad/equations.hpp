@@ -18,7 +18,8 @@
 // kernel's own gradient (pair_gradient below).
 // Dissipation (Rosswog 2020, MAGMA2, eqs. 21-24, after Frontiere, Raskin & Owen 2017): v_ij in
 // the viscosity's mu is the difference of v_i and v_j reconstructed to the midpoint along their
-// IAD gradients, limited by van Leer's slope limiter; for a linear velocity field it vanishes.
+// IAD gradients, limited by van Leer's slope limiter; for a linear velocity field it vanishes. In
+// shocks it is turned down by the pair's pressure jump (reconstruction_weight).
 // Conduction (Price 2008, eq. 28), where asked, is limited by the viscosity (Borrow et al. 2022).
 // (Reconstructing u for it as well was measured: the square test's pressure error went from
 // 0.035 to 0.054 at res 64, since a contact's u jump is what conduction must smooth.)
@@ -142,6 +143,25 @@ inline Vector<K::dim> pair_gradient(const Vector<K::dim>& dx, double r, double r
   return (1 - shock) * iad + shock * sph;
 }
 
+// How much of the reconstruction a pair keeps: 1 - shock |P_i - P_j| / (P_i + P_j + rho_ij |v_ij|^2).
+// Behind a shock the limiter alone leaves the viscosity too weak to damp the post-shock noise; a
+// pair across the front, where P jumps by a factor of many, reconstructs less. The pair's ram
+// pressure in the denominator keeps a cold converging flow (Noh's inflow, where P ~ 0 and the
+// switch fires on the rising compression) reconstructed: there the jump is small against it.
+// Measured (L1 rho, as landed before -> with it; the Gadget-2 scheme in brackets): Sedov 2D res 64
+// 0.125 -> 0.115 (0.119), res 128 0.112 -> 0.093 (0.097); Sedov 3D res 24 0.113 -> 0.107 (0.116),
+// res 32 0.111 -> 0.115 (0.118); Noh 2D res 64 1.117 -> 1.085 (1.18); Noh 3D res 8 16.5 -> 14.5
+// (11.5); Gresho and the square at res 64, Sod 1D-3D and Noh 3D res 12 within 1%, the square at
+// res 128 0.0160 -> 0.0165, KH at res 128 0.840 -> 0.833 of linear. Tried: without the ram term
+// (the jump against P_i + P_j alone), Noh 2D res 64 1.19, Sedov 2D 0.112 / 0.086, Sedov 3D res 32
+// 0.117; the weight at 1 - shock already where the jump is a quarter of the scale (min(4 x, 1)),
+// Noh 2D 1.27, Sedov 3D 0.117. This weight is ours, not MAGMA2's. Symmetric in (i, j), so the
+// pair's terms stay antisymmetric.
+inline double reconstruction_weight(double P_i, double P_j, double ram, double shock) {
+  const double scale = P_i + P_j + ram;
+  return scale > 0 ? 1.0 - shock * std::fabs(P_i - P_j) / scale : 1.0;
+}
+
 template <class K>
 inline ForceTerm<K::dim> force_term(const Vector<K::dim>& dx, double r, const Vector<K::dim>& dv,
                                     const ForceSide<K::dim>& i, const ForceSide<K::dim>& j,
@@ -151,12 +171,14 @@ inline ForceTerm<K::dim> force_term(const Vector<K::dim>& dx, double r, const Ve
   const double shock = std::max(i.shock, j.shock);
   const Vector<D> Gi = pair_gradient<K>(dx, r, r_inv, i, shock), Gj = pair_gradient<K>(dx, r, r_inv, j, shock);
   const Vector<D> G = 0.5 * (Gi + Gj);
-  // v_i and v_j reconstructed to the midpoint: v_i - Phi/2 grad v_i dx, v_j + Phi/2 grad v_j dx
+  const double rho_ij = 0.5 * (i.rho + j.rho);
+  // v_i and v_j reconstructed to the midpoint: v_i - Phi/2 grad v_i dx, v_j + Phi/2 grad v_j dx,
+  // turned down in a shock by the pair's pressure jump (reconstruction_weight)
   const Vector<D> slope_i = i.grad_v * dx, slope_j = j.grad_v * dx;
-  const double phi_v = van_leer(dx.dot(slope_i), dx.dot(slope_j));
+  const double phi_v = van_leer(dx.dot(slope_i), dx.dot(slope_j)) *
+                       reconstruction_weight(i.P, j.P, rho_ij * dv.squaredNorm(), shock);
   const Vector<D> dv_rec = dv - 0.5 * phi_v * (slope_i + slope_j);
   const double mu = std::min(dv_rec.dot(dx), 0.0) * r_inv;
-  const double rho_ij = 0.5 * (i.rho + j.rho);
   const physics::PairViscosity visc =
       physics::monaghan_viscosity(mu, i.c, j.c, i.alpha, j.alpha, rho_ij, physics::ViscosityParams{prm.beta});
   const double heat = 0.5 * visc.Pi * dv.dot(G);
