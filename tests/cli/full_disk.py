@@ -14,10 +14,10 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import budget  # noqa: E402
+from checks import wait_for_first_snapshot  # noqa: E402
 
 
 def main():
@@ -48,10 +48,7 @@ def main():
         shutil.rmtree(out)
         p = subprocess.Popen([binary, "--default-res", "8", "--t-end", "10", "-q", "-o", out],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        for _ in range(100):
-            if os.path.exists(os.path.join(out, "snapshot_0000.hdf5")):
-                break
-            time.sleep(0.05)
+        wait_for_first_snapshot(p, out, 5)
         with open(os.path.join(mnt, "filler"), "wb") as f:  # leave ~100 KB
             free = shutil.disk_usage(mnt).free
             f.write(b"\0" * max(free - 100 * 1024, 0))

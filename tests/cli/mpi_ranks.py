@@ -30,10 +30,10 @@ import tempfile
 import time
 
 import h5py
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import budget  # noqa: E402
+import checks  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ICS = os.path.join(HERE, "..", "..", "tools", "ics")
@@ -134,11 +134,9 @@ def main():
         run([sph, *long, "-t", "2", "-o", lone], timeout=300).check_returncode()
         proc = subprocess.Popen(mpirun(2, [sph, *long, "-t", "1", "-o", split]), env=ENV,
                                 stderr=subprocess.PIPE, text=True)
-        # Once the run is stepping (its first snapshot is written; a fixed wait could fall in
-        # MPI's start-up on a loaded machine, before the ranks handle signals).
-        deadline = time.monotonic() + budget.seconds(60)
-        while not os.path.exists(os.path.join(split, "snapshot_0000.hdf5")) and time.monotonic() < deadline:
-            time.sleep(0.05)
+        # Once the run is stepping (a fixed wait could fall in MPI's start-up on a loaded machine,
+        # before the ranks handle signals).
+        checks.wait_for_first_snapshot(proc, split, 60)
         time.sleep(0.2)
         proc.send_signal(signal.SIGUSR1)
         _, err = proc.communicate(timeout=budget.seconds(120))

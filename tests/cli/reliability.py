@@ -12,7 +12,6 @@ import glob
 import os
 import resource
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -23,6 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import budget  # noqa: E402
+from checks import wait_for_first_snapshot  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.normpath(os.path.join(HERE, "..", "..", "tools"))
@@ -236,10 +236,7 @@ def item8():
     first = subprocess.Popen([BIN, "--default-res", "12", "--t-end", "5", "-q", "-o", out],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        for _ in range(100):  # until the first run holds its lock
-            if os.path.exists(os.path.join(out, "snapshot_0000.hdf5")):
-                break
-            time.sleep(0.1)
+        wait_for_first_snapshot(first, out, 10)  # until the first run holds its lock
         code, msg, _ = sphtask("--default-res", 8, "-q", "-o", out)
     finally:
         first.kill()

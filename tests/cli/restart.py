@@ -26,6 +26,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import budget  # noqa: E402
+import checks  # noqa: E402
 
 ARGS = ["--default-res", "20", "--t-end", "0.08", "--snapshot-dt", "0.02", "-q"]
 
@@ -42,17 +43,6 @@ def same(a, b):
                    for k in ("Coordinates", "Velocities", "Densities", "SmoothingLengths", "Entropies", "ParticleIDs"))
 
 
-def wait_until_running(proc, out):
-    """Waits for the run's first snapshot: the stop-signal handlers are installed before the run
-    sets up, so from then on a signal is caught. (Under ASan the process takes 0.5-1 s to reach
-    main, and longer on a loaded machine: a signal sent after a fixed sleep could kill it first.)"""
-    deadline = time.monotonic() + budget.seconds(120)
-    while not os.path.exists(os.path.join(out, "snapshot_0000.hdf5")) and time.monotonic() < deadline:
-        if proc.poll() is not None:
-            return
-        time.sleep(0.02)
-
-
 def main():
     sph = sys.argv[1]
     tmp = tempfile.mkdtemp(prefix="sphtask_restart_")
@@ -63,7 +53,7 @@ def main():
 
         # Interrupted once: a checkpoint, exit code 5, then --restart finishes the run.
         proc = subprocess.Popen([sph, *ARGS, "-o", split, "-t", "2"], stderr=subprocess.PIPE, text=True)
-        wait_until_running(proc, split)
+        checks.wait_for_first_snapshot(proc, split, 120)
         time.sleep(0.5)  # a few steps in (the Release run takes ~2 s), so a snapshot or two precede the stop
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=budget.seconds(120))
@@ -97,7 +87,7 @@ def main():
             twice = os.path.join(tmp, "twice", first.name)
             proc = subprocess.Popen([sph, "--default-res", "28", "--t-end", "0.08", "-q", "-o", twice],
                                     stderr=subprocess.DEVNULL)
-            wait_until_running(proc, twice)
+            checks.wait_for_first_snapshot(proc, twice, 120)
             proc.send_signal(first)
             time.sleep(0.01)  # two signals sent at once would arrive as one
             proc.send_signal(second)
