@@ -6,7 +6,14 @@
 # Reference: SWIFT's Gadget-2 SPH, 262k particles at t = 0.05: density peak 4% short of R_shock.
 # IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.4 (30 neighbours in 2D, 124 in 3D), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
-# Res 32, L1 rho / energy error: alpha_max 2, decay 0.05: 0.136 / 7.6e-6; decay 0.2: 0.140 / 2.5e-3.
+# Res 32 as landed: L1 rho 0.115, density peak at 0.967 R_shock, E/E0 - 1 = -2.05e-3 (the Gadget-2 scheme: 0.118,
+# 0.922). Chosen before the shock blend and the reconstruction's weight, L1 rho / energy error: decay 0.05:
+# 0.136 / 7.6e-6; decay 0.2: 0.140 / 2.5e-3.
+# Why one bin: with 3 bins this scheme loses 5.2e-3 of the energy on Sedov 3D res 32, while density_energy
+# loses 5.1e-4 with the same bins. The loss is in pairs with an inactive neighbour: using the kernel's
+# gradient in those pairs alone moves it to +1.2e-3, but in 2D that switch makes it +6e-3, so it was not kept.
+# Drifting an inactive particle's C^-1 with its velocity gradient changes nothing (res 24: -4.65e-3 either
+# way), and alpha_max 1 reduces it only to -3.8e-3.
 
 InitialConditions:
   file_name: sedov_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
@@ -15,7 +22,7 @@ InitialConditions:
 TimeIntegration:
   time_end: 0.05
   dt_max: 1e-2                  # as SWIFT's reference run (its used_parameters.yml)
-  max_bin_difference: 1         # neighbours within one bin (Sedov 3D res 32: 3 bins E/E0 - 1 = -5.8e-3, 1 bin -2.5e-3)
+  max_bin_difference: 1         # neighbours within one bin (res 32: 3 bins E/E0 - 1 = -5.2e-3, 1 bin -2.05e-3; above)
 
 Snapshots:
   output_dir: output
