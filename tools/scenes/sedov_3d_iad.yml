@@ -10,10 +10,10 @@
 # 0.922). Chosen before the shock blend and the reconstruction's weight, L1 rho / energy error: decay 0.05:
 # 0.136 / 7.6e-6; decay 0.2: 0.140 / 2.5e-3.
 # Why one bin: with 3 bins this scheme loses 5.2e-3 of the energy on Sedov 3D res 32, while density_energy
-# loses 5.1e-4 with the same bins. The loss is in pairs with an inactive neighbour: using the kernel's
-# gradient in those pairs alone moves it to +1.2e-3, but in 2D that switch makes it +6e-3, so it was not kept.
-# Drifting an inactive particle's C^-1 with its velocity gradient changes nothing (res 24: -4.65e-3 either
-# way), and alpha_max 1 reduces it only to -3.8e-3.
+# loses 5.1e-4 with the same bins; the cause is not found. Tried: the kernel's gradient in pairs with an
+# inactive neighbour moves it to +1.2e-3, but that switch adds +5e-3 to +6e-3 in 2D (where the scheme loses
+# 1e-3 with 3 bins), so it locates nothing and was not kept; drifting an inactive particle's C^-1 with its
+# velocity gradient changes nothing (res 24: -4.65e-3 against -4.62e-3); alpha_max 1 gives -3.8e-3.
 
 InitialConditions:
   file_name: sedov_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
