@@ -14,6 +14,19 @@
 # inactive neighbour moves it to +1.2e-3, but that switch adds +5e-3 to +6e-3 in 2D (where the scheme loses
 # 1e-3 with 3 bins), so it locates nothing and was not kept; drifting an inactive particle's C^-1 with its
 # velocity gradient changes nothing (res 24: -4.65e-3 against -4.62e-3); alpha_max 1 gives -3.8e-3.
+# Where it is (res 32, runs stopped at t_end = T): E/E0 - 1 is the same with 1 and 3 bins to T = 6e-4, and
+# 3.2e-3 apart from T = 7e-4 on (-1.39e-3 against -4.03e-3 at 7e-4; -1.0e-3 against -4.0e-3 at 2.5e-3):
+# the 8 hottest particles, at the centre, hold 3.3e-3 less thermal energy, their 24 neighbours 1.1e-3
+# more kinetic energy. The shock blend is involved: without it (kernel gradients never) the bins change E/E0 -
+# 1 by less than 5e-4 (res 24: +2.5e-3 and +2.1e-3, but L1 rho 0.153); the pair's viscosity at the larger of
+# the two alphas instead of their mean halves the loss (3 bins: res 24 -2.4e-3, res 32 -3.8e-3; L1 rho res 32
+# 0.118). With 3 bins, a limiter that keeps a pair within one bin wherever its shock indicator is above 0.1,
+# 0.5 or 0.9 gives the 1-bin figures, with only 6-7% fewer updates than one bin everywhere.
+# Other kernels, 1 bin, res 24 / 32 / 40 (L1 rho; E/E0 - 1): Wendland C4 1.4 (this) 0.107 / 0.115 / 0.121
+# (-1.9e-3 / -2.05e-3 / -2.3e-3; 4.1 / 10.1 / 20.5 s); Wendland C2 1.4 (83 neighbours) 0.109 / 0.113 / 0.122
+# (-1.0e-3 / -0.9e-3 / -2.8e-3; 2.7 / 5.7 / 9.2 s), but its density peak at res 24 is one bin further in
+# (0.929 against 0.989 R_shock); at res 32: C4 1.5 0.116, C4 1.6 0.114, C6 1.4 0.116 (-4.1e-3), quintic
+# spline 1.2 / 1.3 0.120 / 0.118, C2 1.6 0.114 (-2.4e-3).
 
 InitialConditions:
   file_name: sedov_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
