@@ -4,8 +4,12 @@
 # Run: build/tools/sphtask tools/scenes/noh_3d_iad.yml -P InitialConditions:file_name=noh_3d.hdf5 -o out
 # Score: tools/score.py noh out/snapshot_0001.hdf5 (exact Noh: L1 rho, plateau 64, centre: wall heating).
 # Reference: no SWIFT 3D figure here; see noh_2d.yml.
-# IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.4 (30 neighbours in 2D, 124 in 3D), Cullen-Dehnen switch,
+# IAD scheme (SPH:scheme iad): Wendland C2 kernel, eta 1.4 (83 neighbours), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
+# Why C2: the same error as the other scenes' Wendland C4 at eta 1.4 (124 neighbours) at 0.6 of the
+# wall time. L1 rho at res 8 / 12 (wall time at 12, 2 threads): C4 1.4 14.49 / 16.74 (5.3 s); C2 1.4
+# 14.54 / 16.73 (3.3 s); C2 1.5 14.11 / 16.72 (4.5 s); C2 1.6 13.63 / 16.70 (5.5 s, plateau 0.25 / 0.44
+# of 64 against 0.31 / 0.51). Every kernel and eta tried stays above the Gadget-2 scheme (11.5 / 15.7).
 
 InitialConditions:
   file_name: noh_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
@@ -20,7 +24,7 @@ Snapshots:
 
 SPH:
   scheme: iad                     # IAD gradients, reconstructed viscosity (tasks/schemes/iad)
-  kernel: wendland_c4
+  kernel: wendland_c2             # above
   resolution_eta: 1.4
   CFL_condition: 0.1
   viscosity: cullen_dehnen        # Cullen & Dehnen (2010) switch on the IAD velocity gradient

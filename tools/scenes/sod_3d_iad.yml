@@ -3,8 +3,13 @@
 # Run: build/tools/sphtask tools/scenes/sod_3d_iad.yml -P InitialConditions:file_name=sod_3d.hdf5 -o out
 # Score: tools/score.py sod out/snapshot_0001.hdf5 (exact Riemann solution, 0.25 <= x <= 0.75).
 # Reference: SWIFT's Gadget-2 SPH, 18k particles: L1 rho 0.0255.
-# IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.4 (30 neighbours in 2D, 124 in 3D), Cullen-Dehnen switch,
+# IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.5 (152 neighbours), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
+# Why eta 1.5: the error here is the noise behind the shock and the contact more than their width, and
+# more neighbours damp it. L1 rho at res 16 / 32 (wall time at 32, 2 threads): eta 1.4 (the other
+# scenes' 124 neighbours) 0.0150 / 0.0130 (86 s); eta 1.5 0.0092 / 0.0078 (66 s: most steps one bin
+# longer, 15.0 M updates against 25.4 M); eta 1.6 0.0067 / - ; eta 1.3 0.024 / - ; Wendland C2 at
+# eta 1.4 / 1.5 / 1.6: 0.0170 / 0.0154, 0.0105 / 0.0095, 0.0083 / -.
 
 InitialConditions:
   file_name: sod_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
@@ -20,7 +25,7 @@ Snapshots:
 SPH:
   scheme: iad                     # IAD gradients, reconstructed viscosity (tasks/schemes/iad)
   kernel: wendland_c4
-  resolution_eta: 1.4
+  resolution_eta: 1.5             # above
   CFL_condition: 0.1
   viscosity: cullen_dehnen        # Cullen & Dehnen (2010) switch on the IAD velocity gradient
   viscosity_alpha_min: 0
