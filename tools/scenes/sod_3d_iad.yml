@@ -5,11 +5,13 @@
 # Reference: SWIFT's Gadget-2 SPH, 18k particles: L1 rho 0.0255.
 # IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.5 (152 neighbours), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
-# Why eta 1.5: the error here is the noise behind the shock and the contact more than their width, and
-# more neighbours damp it. L1 rho at res 16 / 32 (wall time at 32, 2 threads): eta 1.4 (the other
-# scenes' 124 neighbours) 0.0150 / 0.0130 (86 s); eta 1.5 0.0092 / 0.0078 (66 s: most steps one bin
-# longer, 15.0 M updates against 25.4 M); eta 1.6 0.0067 / - ; eta 1.3 0.024 / - ; Wendland C2 at
-# eta 1.4 / 1.5 / 1.6: 0.0170 / 0.0154, 0.0105 / 0.0095, 0.0083 / -.
+# Why eta 1.5: the error here is the noise between the fronts more than their width, and more neighbours
+# damp it (res 16, mean |rho - exact| over 0.25-0.75 further than 2 H from the rarefaction's head, the
+# contact and the shock: 0.0170 at eta 1.4, 0.0073 at 1.5; within 2 H: 0.0129, 0.0109). L1 rho at res 16 /
+# 32 (wall time at 32, 2 threads): eta 1.4 (the other scenes' 124 neighbours) 0.0150 / 0.0130 (86 s); eta
+# 1.5 0.0092 / 0.0078 (66 s: the same 52 steps update every particle, fewer between them: 15.0 M updates
+# against 25.4 M); eta 1.6 0.0067 / - ; eta 1.3 0.024 / - ; Wendland C2 at eta 1.4 / 1.5 / 1.6: 0.0170 /
+# 0.0154, 0.0105 / 0.0095, 0.0083 / -.
 
 InitialConditions:
   file_name: sod_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
