@@ -21,7 +21,10 @@
 # 1 by less than 5e-4 (res 24: +2.5e-3 and +2.1e-3, but L1 rho 0.153); the pair's viscosity at the larger of
 # the two alphas instead of their mean halves the loss (3 bins: res 24 -2.4e-3, res 32 -3.8e-3; L1 rho res 32
 # 0.118). With 3 bins, a limiter that keeps a pair within one bin wherever its shock indicator is above 0.1,
-# 0.5 or 0.9 gives the 1-bin figures, with only 6-7% fewer updates than one bin everywhere.
+# 0.5 or 0.9 gives the 1-bin figures, with only 6-7% fewer updates than one bin everywhere. An inactive
+# particle's alpha is stale: letting it take the largest alpha of the active neighbours it met (before its
+# next force) makes E/E0 - 1 the same with 1 and 3 bins, but larger: res 24 / 32 -3.1e-3 / -3.8e-3 with 1 bin,
+# -3.2e-3 / -3.9e-3 with 3 (L1 rho 0.113 / 0.117), and the same with approaching pairs only.
 # Other kernels, 1 bin, res 24 / 32 / 40 (L1 rho; E/E0 - 1): Wendland C4 1.4 (this) 0.107 / 0.115 / 0.121
 # (-1.9e-3 / -2.05e-3 / -2.3e-3; 4.1 / 10.1 / 20.5 s); Wendland C2 1.4 (83 neighbours) 0.109 / 0.113 / 0.122
 # (-1.0e-3 / -0.9e-3 / -2.8e-3; 2.7 / 5.7 / 9.2 s), but its density peak at res 24 is one bin further in
