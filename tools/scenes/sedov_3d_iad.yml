@@ -10,14 +10,14 @@
 # 0.922). Chosen before the shock blend and the reconstruction's weight, L1 rho / energy error: decay 0.05:
 # 0.136 / 7.6e-6; decay 0.2: 0.140 / 2.5e-3.
 # Why one bin: with 3 bins this scheme loses 5.2e-3 of the energy on Sedov 3D res 32, while density_energy
-# loses 5.1e-4 with the same bins; the cause is not found. Tried: the kernel's gradient in pairs with an
+# loses 5.1e-4 with the same bins; no fix is found (where it arises: below). Tried: the kernel's gradient in pairs with an
 # inactive neighbour moves it to +1.2e-3, but that switch adds +5e-3 to +6e-3 in 2D (where the scheme loses
 # 1e-3 with 3 bins), so it locates nothing and was not kept; drifting an inactive particle's C^-1 with its
 # velocity gradient changes nothing (res 24: -4.65e-3 against -4.62e-3); alpha_max 1 gives -3.8e-3.
 # Where it is (res 32, runs stopped at t_end = T): E/E0 - 1 is the same with 1 and 3 bins to T = 6e-4, and
 # 3.2e-3 apart from T = 7e-4 on (-1.39e-3 against -4.03e-3 at 7e-4; -1.0e-3 against -4.0e-3 at 2.5e-3):
 # the 8 hottest particles, at the centre, hold 3.3e-3 less thermal energy, their 24 neighbours 1.1e-3
-# more kinetic energy. The shock blend is involved: without it (kernel gradients never) the bins change E/E0 -
+# more kinetic energy. The shock blend is involved: without it (IAD gradients in every pair) the bins change E/E0 -
 # 1 by less than 5e-4 (res 24: +2.5e-3 and +2.1e-3, but L1 rho 0.153); the pair's viscosity at the larger of
 # the two alphas instead of their mean halves the loss (3 bins: res 24 -2.4e-3, res 32 -3.8e-3; L1 rho res 32
 # 0.118). With 3 bins, a limiter that keeps a pair within one bin wherever its shock indicator is above 0.1,
