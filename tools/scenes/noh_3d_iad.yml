@@ -9,7 +9,11 @@
 # Why C2: the same error as the other scenes' Wendland C4 at eta 1.4 (124 neighbours) at 0.6 of the
 # wall time. L1 rho at res 8 / 12 (wall time at 12, 2 threads): C4 1.4 14.49 / 16.74 (5.3 s); C2 1.4
 # 14.54 / 16.73 (3.3 s); C2 1.5 14.11 / 16.72 (4.5 s); C2 1.6 13.63 / 16.70 (5.5 s, plateau 0.25 / 0.44
-# of 64 against 0.31 / 0.51). Every kernel and eta tried stays above the Gadget-2 scheme (11.5 / 15.7).
+# of 64 against 0.31 / 0.51). Every kernel and eta tried stays above the Gadget-2 scheme (11.5 / 15.7) at
+# these two resolutions, where the shock (r = 0.2) is 1.6 / 2.4 spacings out, within one kernel support
+# of the centre. Resolved, the order turns: res 16 / 24 (32,768 / 110,592 particles), L1 rho 15.31 / 12.55
+# (plateau 0.63 / 0.75 of 64; 9.2 / 27.1 s) against the Gadget-2 scheme's 17.36 / 15.95 (0.46 / 0.65;
+# 3.5 / 13.0 s); C4 1.4 gives 15.29 / 12.56 (13.2 / 43.6 s), C2 1.5 15.74 / 13.14.
 
 InitialConditions:
   file_name: noh_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...

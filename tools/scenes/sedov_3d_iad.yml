@@ -4,12 +4,19 @@
 # Score: tools/score.py sedov out/snapshot_0001.hdf5 (exact Sedov-Taylor, tools/exact/sedov.py:
 #        L1 of rho, P, v_r; peak and front radius against R_shock; energy).
 # Reference: SWIFT's Gadget-2 SPH, 262k particles at t = 0.05: density peak 4% short of R_shock.
-# IAD scheme (SPH:scheme iad): Wendland C4 kernel, eta 1.4 (30 neighbours in 2D, 124 in 3D), Cullen-Dehnen switch,
+# IAD scheme (SPH:scheme iad): Wendland C2 kernel, eta 1.4 (83 neighbours), Cullen-Dehnen switch,
 # alpha in [0, 2], decay length 0.05, conduction 0.
-# Res 32 as landed: L1 rho 0.115, density peak at 0.967 R_shock, E/E0 - 1 = -2.05e-3 (the Gadget-2 scheme: 0.118,
-# 0.922). Chosen before the shock blend and the reconstruction's weight, L1 rho / energy error: decay 0.05:
+# Res 24 / 32 / 40 as landed: L1 rho 0.109 / 0.113 / 0.122, E/E0 - 1 -1.0e-3 / -0.9e-3 / -2.8e-3, 2.6 / 5.6 /
+# 9.1 s (2 threads); density peak at 0.967 R_shock at res 32 (the Gadget-2 scheme: 0.118, 0.922).
+# Why C2: Wendland C4 at eta 1.4 (124 neighbours, landed before) gives 0.107 / 0.115 / 0.121 (-1.9e-3 /
+# -2.05e-3 / -2.3e-3) at 4.1 / 10.1 / 20.5 s. Its density peak at res 24 sits one bin further out (0.989
+# against 0.929 R_shock, bins of half a spacing), but its peak is lower (0.419 of 4 against 0.425) and the
+# front at the same radius (1.085 R_shock), so that is the argmax changing bin, not the shell moving.
+# Chosen before the shock blend and the reconstruction's weight (C4), L1 rho / energy error: decay 0.05:
 # 0.136 / 7.6e-6; decay 0.2: 0.140 / 2.5e-3.
-# Why one bin: with 3 bins this scheme loses 5.2e-3 of the energy on Sedov 3D res 32, while density_energy
+# Why one bin: with C2, 3 bins (or 2) give E/E0 - 1 = -1.0e-3 / -1.2e-3 / -3.5e-3 at res 24 / 32 / 40, over
+# the 3e-3 bound at res 40, for 0.64 of the updates. With C4 (the experiments below, all on C4), 3 bins lose
+# 5.2e-3 at res 32, while density_energy
 # loses 5.1e-4 with the same bins; no fix is found (where it arises: below). Tried: the kernel's gradient in pairs with an
 # inactive neighbour moves it to +1.2e-3, but that switch adds +5e-3 to +6e-3 in 2D (where the scheme loses
 # 1e-3 with 3 bins), so it locates nothing and was not kept; drifting an inactive particle's C^-1 with its
@@ -25,11 +32,8 @@
 # particle's alpha is stale: letting it take the largest alpha of the active neighbours it met (before its
 # next force) makes E/E0 - 1 the same with 1 and 3 bins, but larger: res 24 / 32 -3.1e-3 / -3.8e-3 with 1 bin,
 # -3.2e-3 / -3.9e-3 with 3 (L1 rho 0.113 / 0.117), and the same with approaching pairs only.
-# Other kernels, 1 bin, res 24 / 32 / 40 (L1 rho; E/E0 - 1): Wendland C4 1.4 (this) 0.107 / 0.115 / 0.121
-# (-1.9e-3 / -2.05e-3 / -2.3e-3; 4.1 / 10.1 / 20.5 s); Wendland C2 1.4 (83 neighbours) 0.109 / 0.113 / 0.122
-# (-1.0e-3 / -0.9e-3 / -2.8e-3; 2.7 / 5.7 / 9.2 s), but its density peak at res 24 is one bin further in
-# (0.929 against 0.989 R_shock); at res 32: C4 1.5 0.116, C4 1.6 0.114, C6 1.4 0.116 (-4.1e-3), quintic
-# spline 1.2 / 1.3 0.120 / 0.118, C2 1.6 0.114 (-2.4e-3).
+# Other kernels, 1 bin, res 32 (L1 rho): C4 1.5 0.116, C4 1.6 0.114, C6 1.4 0.116 (-4.1e-3), quintic spline
+# 1.2 / 1.3 0.120 / 0.118, C2 1.6 0.114 (-2.4e-3); C2 1.3 / 1.5, res 24 / 32: 0.112 / 0.118 and 0.118 / 0.116.
 
 InitialConditions:
   file_name: sedov_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
@@ -38,7 +42,7 @@ InitialConditions:
 TimeIntegration:
   time_end: 0.05
   dt_max: 1e-2                  # as SWIFT's reference run (its used_parameters.yml)
-  max_bin_difference: 1         # neighbours within one bin (res 32: 3 bins E/E0 - 1 = -5.2e-3, 1 bin -2.05e-3; above)
+  max_bin_difference: 1         # neighbours within one bin (res 40: 3 bins E/E0 - 1 = -3.5e-3, 1 bin -2.8e-3; above)
 
 Snapshots:
   output_dir: output
@@ -46,7 +50,7 @@ Snapshots:
 
 SPH:
   scheme: iad                     # IAD gradients, reconstructed viscosity (tasks/schemes/iad)
-  kernel: wendland_c4
+  kernel: wendland_c2             # above
   resolution_eta: 1.4
   CFL_condition: 0.1
   viscosity: cullen_dehnen        # Cullen & Dehnen (2010) switch on the IAD velocity gradient
