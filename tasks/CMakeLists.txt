@@ -13,6 +13,10 @@ add_library(sphtask_tasks STATIC
 target_link_libraries(sphtask_tasks PUBLIC sphtask_flags TBB::tbb fmt::fmt)
 # Eigen: the IAD scheme's fixed-size moment matrices (schemes/iad/equations.hpp), header-only.
 target_link_libraries(sphtask_tasks PRIVATE Eigen3::Eigen)
+# Without Eigen's own SIMD: under -march=native its packets use fused multiply-adds in spite of
+# -ffp-contract=off (_mm_fmadd_pd), so the IAD scheme's bits depended on the CPU flags of the
+# build. Public, so that a test including equations.hpp compiles it alike.
+target_compile_definitions(sphtask_tasks PUBLIC EIGEN_DONT_VECTORIZE)
 # comm/ is the only code that includes mpi.h (its C API: not the C++ bindings, which would need
 # libmpi_cxx) and metis.h.
 set(sphtask_metis OFF)
