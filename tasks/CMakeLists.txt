@@ -15,7 +15,9 @@ target_link_libraries(sphtask_tasks PUBLIC sphtask_flags TBB::tbb fmt::fmt)
 target_link_libraries(sphtask_tasks PRIVATE Eigen3::Eigen)
 # Without Eigen's own SIMD: under -march=native its packets use fused multiply-adds in spite of
 # -ffp-contract=off (_mm_fmadd_pd), so the IAD scheme's bits depended on the CPU flags of the
-# build. Public, so that a test including equations.hpp compiles it alike.
+# build; and vector code of its own inside the IAD force loop's batch of pairs would keep that
+# loop from running one pair per lane (loops/pair_loop.hpp). Public, so that a test including
+# equations.hpp compiles it alike.
 target_compile_definitions(sphtask_tasks PUBLIC EIGEN_DONT_VECTORIZE)
 # comm/ is the only code that includes mpi.h (its C API: not the C++ bindings, which would need
 # libmpi_cxx) and metis.h.

@@ -70,9 +70,9 @@ template <int D> inline void invert_moments(const Matrix<D>& C, Matrix<D>& inver
 // particles' projected slopes gives 1 where they agree (smooth flow) and 0 where they differ in
 // sign or by far (a discontinuity). Symmetric: A and 1 / A give the same value.
 inline double van_leer(double slope_i, double slope_j) {
-  if (!(slope_i * slope_j > 0)) return 0.0;
-  const double A = slope_i / slope_j;
-  return std::clamp(4 * A / ((1 + A) * (1 + A)), 0.0, 1.0);
+  const double A = slope_i / slope_j;  // (evaluated in any case, then selected: no branch)
+  const double phi = std::clamp(4 * A / ((1 + A) * (1 + A)), 0.0, 1.0);
+  return slope_i * slope_j > 0 ? phi : 0.0;
 }
 
 // ---- the switch: Cullen & Dehnen (2010) ----
@@ -132,15 +132,19 @@ struct DissipationParams {
 // gradient is odd in dx and the indicator is the pair's, so each pair's terms stay antisymmetric
 // and conservation exact; where the flow is smooth (shock = 0) the gradient is exact for linear
 // fields.
+// (Always inlined, as force_term: a call in the force loop's batch of pairs keeps it from being
+// vectorised, one pair per lane; loops/pair_loop.hpp.)
 template <class K>
-inline Vector<K::dim> pair_gradient(const Vector<K::dim>& dx, double r, double r_inv, const ForceSide<K::dim>& s,
-                                    double shock) {
+[[gnu::always_inline]] inline Vector<K::dim> pair_gradient(const Vector<K::dim>& dx, double r, double r_inv,
+                                                           const ForceSide<K::dim>& s, double shock) {
   constexpr int D = K::dim;
   const physics::KernelValue w = physics::kernel<K>(r * s.h_inv);
   const Vector<D> iad = -(s.cinv * dx) * w.w;
-  if (!(shock > 0)) return iad;
   const Vector<D> sph = dx * (s.f * physics::ipow<D + 1>(s.h_inv) * w.dw_du * r_inv);
-  return (1 - shock) * iad + shock * sph;
+  const Vector<D> blend = (1 - shock) * iad + shock * sph;
+  Vector<D> out;  // (selected per component: a select of whole vectors is a copy the loop cannot vectorise)
+  for (int d = 0; d < D; ++d) out[d] = shock > 0 ? blend[d] : iad[d];
+  return out;
 }
 
 // How much of the reconstruction a pair keeps: 1 - shock |P_i - P_j| / (P_i + P_j + rho_ij |v_ij|^2).
@@ -163,9 +167,9 @@ inline double reconstruction_weight(double P_i, double P_j, double ram, double s
 }
 
 template <class K>
-inline ForceTerm<K::dim> force_term(const Vector<K::dim>& dx, double r, const Vector<K::dim>& dv,
-                                    const ForceSide<K::dim>& i, const ForceSide<K::dim>& j,
-                                    const DissipationParams& prm) {
+[[gnu::always_inline]] inline ForceTerm<K::dim> force_term(const Vector<K::dim>& dx, double r,
+                                                          const Vector<K::dim>& dv, const ForceSide<K::dim>& i,
+                                                          const ForceSide<K::dim>& j, const DissipationParams& prm) {
   constexpr int D = K::dim;
   const double r_inv = r > 0 ? 1.0 / r : 0.0;
   const double shock = std::max(i.shock, j.shock);
@@ -182,15 +186,14 @@ inline ForceTerm<K::dim> force_term(const Vector<K::dim>& dx, double r, const Ve
   const physics::PairViscosity visc =
       physics::monaghan_viscosity(mu, i.c, j.c, i.alpha, j.alpha, rho_ij, physics::ViscosityParams{prm.beta});
   const double heat = 0.5 * visc.Pi * dv.dot(G);
-  double cond = 0;
-  if (prm.conduction_alpha > 0) {
-    // Price (2008) eq. 28 with e_ij . grad W_bar -> e_ij . G (< 0: heat flows from hot to cold),
-    // off where the viscosity is at its full strength: a shock is left to the viscosity (the
-    // limiter of Borrow et al. 2022, sec. 2.4, on the pair's mean alpha)
-    const double limit = std::max(1.0 - 0.5 * (i.alpha + j.alpha) / prm.alpha_max, 0.0);
-    const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
-    cond = prm.conduction_alpha * limit * v_u * (i.u - j.u) / rho_ij * G.dot(dx) * r_inv;
-  }
+  // Price (2008) eq. 28 with e_ij . grad W_bar -> e_ij . G (< 0: heat flows from hot to cold),
+  // off where the viscosity is at its full strength: a shock is left to the viscosity (the
+  // limiter of Borrow et al. 2022, sec. 2.4, on the pair's mean alpha). Evaluated and then
+  // selected, as every branch here: a loop over pairs with a branch in it is not vectorised.
+  const double limit = std::max(1.0 - 0.5 * (i.alpha + j.alpha) / prm.alpha_max, 0.0);
+  const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
+  const double cond_term = prm.conduction_alpha * limit * v_u * (i.u - j.u) / rho_ij * G.dot(dx) * r_inv;
+  const double cond = prm.conduction_alpha > 0 ? cond_term : 0.0;
   const double v_sig = i.c + j.c - prm.beta * std::min(dv.dot(dx), 0.0) * r_inv;
   return {i.pterm * Gi + j.pterm * Gj + visc.Pi * G, i.pterm * dv.dot(Gi) + heat + cond,
           j.pterm * dv.dot(Gj) + heat - cond, v_sig};

@@ -144,7 +144,7 @@ template <class K> struct ForceInteraction {
     for (int k = 0; k < NS; ++k) cinv[k] = p.cinv[slots[k]].data();
   }
 
-  ForceSide<D> side(std::uint32_t i) const {
+  [[gnu::always_inline]] ForceSide<D> side(std::uint32_t i) const {
     ForceSide<D> s;
     s.h_inv = 1.0 / h[i];
     s.rho = rho[i];
@@ -155,7 +155,9 @@ template <class K> struct ForceInteraction {
     s.P = P[i];
     s.f = f[i];
     // the shock indicator: 0 at alpha_min, 1 from half of alpha's range up (equations.hpp)
-    s.shock = alpha_range > 0 ? std::clamp(2 * (alpha[i] - alpha_min) / alpha_range, 0.0, 1.0) : 0.0;
+    // (the division is guarded rather than branched around: no branch in the term loop)
+    const double scaled = 2 * (s.alpha - alpha_min) / (alpha_range > 0 ? alpha_range : 1.0);
+    s.shock = alpha_range > 0 ? std::clamp(scaled, 0.0, 1.0) : 0.0;
     for (int k = 0; k < NS; ++k) {
       const auto [r, q] = sym_index[slots[k]];
       s.cinv(r, q) = s.cinv(q, r) = cinv[k][i];
@@ -184,8 +186,9 @@ template <class K> struct ForceInteraction {
   struct Batch {
     double F[D][pair_batch], du_i[pair_batch], du_j[pair_batch], v_sig[pair_batch];
   };
-  void term(Batch& b, std::uint32_t f, std::uint32_t i, std::uint32_t j, const std::array<double, D>& dx,
-            double r2) const {
+  // (term and side always inlined, and without a branch: the batch's loop runs a pair per lane)
+  [[gnu::always_inline]] void term(Batch& b, std::uint32_t f, std::uint32_t i, std::uint32_t j,
+                                   const std::array<double, D>& dx, double r2) const {
     Vector<D> e, dv;
     for (int d = 0; d < D; ++d) {
       e[d] = dx[d];
