@@ -14,6 +14,8 @@
 # of the centre. Resolved, the order turns: res 16 / 24 (32,768 / 110,592 particles), L1 rho 15.31 / 12.55
 # (plateau 0.63 / 0.75 of 64; 9.2 / 27.1 s) against the Gadget-2 scheme's 17.36 / 15.95 (0.46 / 0.65;
 # 3.5 / 13.0 s); C4 1.4 gives 15.29 / 12.56 (13.2 / 43.6 s), C2 1.5 15.74 / 13.14.
+# (The wall times above were measured before the IAD force loop ran a pair per SIMD lane; the same
+# runs take 0.7-0.8 of them since.)
 
 InitialConditions:
   file_name: noh_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...

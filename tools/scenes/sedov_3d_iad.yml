@@ -34,6 +34,8 @@
 # -3.2e-3 / -3.9e-3 with 3 (L1 rho 0.113 / 0.117), and the same with approaching pairs only.
 # Other kernels, 1 bin, res 32 (L1 rho): C4 1.5 0.116, C4 1.6 0.114, C6 1.4 0.116 (-4.1e-3), quintic spline
 # 1.2 / 1.3 0.120 / 0.118, C2 1.6 0.114 (-2.4e-3); C2 1.3 / 1.5, res 24 / 32: 0.112 / 0.118 and 0.118 / 0.116.
+# (The wall times above were measured before the IAD force loop ran a pair per SIMD lane; the same
+# runs take 0.7-0.8 of them since.)
 
 InitialConditions:
   file_name: sedov_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...

@@ -7,6 +7,8 @@
 # alpha in [0, 2], decay length 0.05, conduction 0.
 # Why eta 1.5 (as sod_3d_iad.yml): L1 rho at res 32 / 64 (wall time at 64, 2 threads): eta 1.4 0.0064 /
 # 0.0049 (4.9 s, 6.6 M updates); eta 1.5 0.0049 / 0.0036 (3.5 s, 4.0 M); eta 1.6 0.0051 / 0.0034 (3.7 s).
+# (The wall times above were measured before the IAD force loop ran a pair per SIMD lane; the same
+# runs take 0.7-0.8 of them since.)
 
 InitialConditions:
   file_name: sod_2d.hdf5        # placeholder: give -P InitialConditions:file_name=...

@@ -12,6 +12,8 @@
 # 1.5 0.0092 / 0.0078 (66 s: the same 52 steps update every particle, fewer between them: 15.0 M updates
 # against 25.4 M); eta 1.6 0.0067 / - ; eta 1.3 0.024 / - ; Wendland C2 at eta 1.4 / 1.5 / 1.6: 0.0170 /
 # 0.0154, 0.0105 / 0.0095, 0.0083 / -.
+# (The wall times above were measured before the IAD force loop ran a pair per SIMD lane; the same
+# runs take 0.7-0.8 of them since.)
 
 InitialConditions:
   file_name: sod_3d.hdf5        # placeholder: give -P InitialConditions:file_name=...
