@@ -16,7 +16,9 @@
 # (res 64 / 128 with 1.5: 0.121 / 0.099 against 0.115 / 0.093).
 # The energy error grows with N and is erratic in the Courant factor: at res 48, CFL 0.1 / 0.08 / 0.07 /
 # 0.05 give -3.4e-3 / -3.3e-3 / -0.9e-3 / -2.1e-3 (alpha_max 1.5, but 0.05 with 2), and CFL 0.07 gives
-# -2.4e-3 at res 40; the Gadget-2 scheme's is 1.7e-4 at res 48.
+# -2.4e-3 at res 40; the Gadget-2 scheme's is 1.7e-4 at res 48. A shared step gives -0.9e-3 at res 40 (1 bin:
+# -2.0e-3) for 8 times the updates. At res 48 the loss is made in the first 17 steps (t < 5.5e-4: -2.5e-3
+# of the final -3.4e-3), while the deposit's few hot particles start the blast.
 # Why C2 (at alpha_max 2): Wendland C4 at eta 1.4 (124 neighbours, landed before) gives 0.107 / 0.115 / 0.121 (-1.9e-3 /
 # -2.05e-3 / -2.3e-3) at 4.1 / 10.1 / 20.5 s. Its density peak at res 24 sits one bin further out (0.989
 # against 0.929 R_shock, bins of half a spacing), but its peak is lower (0.419 of 4 against 0.425) and the
