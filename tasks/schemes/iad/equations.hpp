@@ -188,12 +188,16 @@ template <class K>
   const double heat = 0.5 * visc.Pi * dv.dot(G);
   // Price (2008) eq. 28 with e_ij . grad W_bar -> e_ij . G (< 0: heat flows from hot to cold),
   // off where the viscosity is at its full strength: a shock is left to the viscosity (the
-  // limiter of Borrow et al. 2022, sec. 2.4, on the pair's mean alpha). Evaluated and then
-  // selected, as every branch here: a loop over pairs with a branch in it is not vectorised.
-  const double limit = std::max(1.0 - 0.5 * (i.alpha + j.alpha) / prm.alpha_max, 0.0);
-  const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
-  const double cond_term = prm.conduction_alpha * limit * v_u * (i.u - j.u) / rho_ij * G.dot(dx) * r_inv;
-  const double cond = prm.conduction_alpha > 0 ? cond_term : 0.0;
+  // limiter of Borrow et al. 2022, sec. 2.4, on the pair's mean alpha). prm's fields are read
+  // outside the branch: a load inside it would be a masked gather, which keeps the batch's loop
+  // from being vectorised; arithmetic alone the vectoriser converts, and a scalar build skips it.
+  const double alpha_max = prm.alpha_max, conduction_alpha = prm.conduction_alpha;
+  double cond = 0;
+  if (conduction_alpha > 0) {
+    const double limit = std::max(1.0 - 0.5 * (i.alpha + j.alpha) / alpha_max, 0.0);
+    const double v_u = std::sqrt(std::fabs(i.P - j.P) / rho_ij);
+    cond = conduction_alpha * limit * v_u * (i.u - j.u) / rho_ij * G.dot(dx) * r_inv;
+  }
   const double v_sig = i.c + j.c - prm.beta * std::min(dv.dot(dx), 0.0) * r_inv;
   return {i.pterm * Gi + j.pterm * Gj + visc.Pi * G, i.pterm * dv.dot(Gi) + heat + cond,
           j.pterm * dv.dot(Gj) + heat - cond, v_sig};
