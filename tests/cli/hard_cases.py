@@ -23,9 +23,10 @@ global_time_step 0, max_bin_difference 3); the figures with global steps are giv
           over 0.05 < r < 0.9 r_shock) within 10% of 16; the central density (wall heating) printed.
           Measured: plateau 14.57 = 0.911 of 16 (global steps 14.60), centre 7.73; the margin to the
           10% bound is small at this resolution (res 24: 0.883, res 64 is SWIFT's 128^2).
-  square  res 64 (1,792 particles), t = 1, square.yml (Gadget-2 scheme):
-          L1_P_rel < 2 x SWIFT's Gadget-2 figure (0.036): ours is 1.75 x SWIFT's with the same scheme
-            (0.0627; an open difference); a contact with runaway surface tension is far above;
+  square  t = 1, square.yml (Gadget-2 scheme). Res 128 (7,168 particles: the outer lattice is 64 x 64,
+          SWIFT's "64^2"; the same scheme's L1 P matches SWIFT's there, 0.0370, and is 0.0627 at res 64):
+          L1_P_rel within 10% of SWIFT's Gadget-2 figure (0.036); a contact with runaway surface
+          tension is far above. Res 64 (1,792 particles), the contact's geometry:
           f_out (dense particles outside the square) below the outermost layer's share of the dense
             particles, 4 (k - 1) / k^2 for a k x k square (k = 32: 0.121): the contact moved by less than
             one spacing (measured 0.1016);
@@ -46,12 +47,12 @@ global_time_step 0, max_bin_difference 3); the figures with global steps are giv
           shocks 211 s)
           the IAD scheme (SPH:scheme iad, tools/scenes/*_iad.yml) on the same cases, with issue 14's
           bounds: no NaN and |E/E0 - 1| < 3e-3 on Sedov 3D res 32 (P0 = 1e-6) and Noh 2D res 32; the
-          Noh plateau within 10% of 16; the square's L1_P_rel and Gresho's L1 v_phi (res 64) below
-          SWIFT-SPHENIX's (0.025, 0.111: issue 14's table); the KH growth rate at res 128, fitted
+          Noh plateau within 10% of 16; the square's L1_P_rel (res 128, SWIFT's 64^2) and Gresho's L1
+          v_phi (res 64) below SWIFT-SPHENIX's (0.025, 0.111: issue 14's table); the KH growth rate at res 128, fitted
           over 0.1 <= t <= 0.5 (run to t = 0.6), within 20% of linear theory.
           Measured: Sedov E/E0 - 1 = +1.1e-3 (before the kicks' energy balance, physics/
           integrator.hpp, and with one bin: -1.2e-3), density peak at 0.967 R_shock; Noh plateau 0.911
-          of 16, E/E0 - 1 = 7.8e-5; square 0.0162; Gresho 0.0483; KH 0.839 of linear.
+          of 16, E/E0 - 1 = 7.8e-5; square 0.0204; Gresho 0.0483; KH 0.839 of linear.
 """
 import glob
 import os
@@ -75,7 +76,7 @@ import budget  # noqa: E402
 THREADS = "2"
 # bounds from SWIFT's figures and from the square's geometry (see the docstring)
 SWIFT_SQUARE_L1_P, SWIFT_GRESHO_64 = 0.036, 0.19
-GRESHO_BOUND = 1.1 * SWIFT_GRESHO_64
+GRESHO_BOUND, SQUARE_BOUND = 1.1 * SWIFT_GRESHO_64, 1.1 * SWIFT_SQUARE_L1_P
 KH_SIGMA = score.KH_SIGMA
 
 
@@ -150,14 +151,20 @@ def noh(c):
 
 
 def square(c):
+    ic = c.ic("square_128", "make_square.py", "--res", "128")
+    files, wall = c.run("square", ic, "square_128")
+    r = score.score_square(score.read_snapshot(files[-1]))
+    c.lines.append(f"square res 128 (N {r['n']}), t = {r['t']:g}, Gadget-2 scheme: {wall:.1f} s")
+    c.check(r["L1_P_rel"] < SQUARE_BOUND, f"L1_P_rel = {r['L1_P_rel']:.5g} < {SQUARE_BOUND:.4g}")
     ic = c.ic("square", "make_square.py", "--res", "64")
     files, wall = c.run("square", ic, "square")
     r = score.score_square(score.read_snapshot(files[-1]))
     c.lines.append(f"square res 64 (N {r['n']}), t = {r['t']:g}, Gadget-2 scheme: {wall:.1f} s")
     k = round(r["n_dense"] ** 0.5)  # the dense square is k x k particles
-    bounds = {"L1_P_rel": 2 * SWIFT_SQUARE_L1_P, "f_out": 4 * (k - 1) / k ** 2, "corner_gap": (2 ** 0.5 - 1) * k / 2}
+    bounds = {"f_out": 4 * (k - 1) / k ** 2, "corner_gap": (2 ** 0.5 - 1) * k / 2}
     for key, b in bounds.items():
         c.check(r[key] < b, f"{key} = {r[key]:.5g} < {b:.4g}")
+    c.lines.append(f"  info L1_P_rel = {r['L1_P_rel']:.5g}, L1_rho_rel = {r['L1_rho_rel']:.5g}")
 
 
 def gresho(c):
@@ -213,11 +220,11 @@ def iad_shocks(c):
 
 
 def iad_flows(c):
-    ic = c.ic("square_iad", "make_square.py", "--res", "64")
+    ic = c.ic("square_iad", "make_square.py", "--res", "128")  # SWIFT's 64^2 (the outer lattice)
     files, wall = c.run("square_iad", ic, "square_iad")
     r = score.score_square(score.read_snapshot(files[-1]))
     c.check(r["L1_P_rel"] < SPHENIX_SQUARE_L1_P,
-            f"iad: square res 64 L1_P_rel = {r['L1_P_rel']:.5g} < {SPHENIX_SQUARE_L1_P} ({wall:.1f} s)")
+            f"iad: square res 128 L1_P_rel = {r['L1_P_rel']:.5g} < {SPHENIX_SQUARE_L1_P} ({wall:.1f} s)")
     ic = c.ic("gresho_iad", "make_gresho.py", "--res", "64")
     files, wall = c.run("gresho_iad", ic, "gresho_iad")
     r = score.score_gresho(score.read_snapshot(files[-1]))
