@@ -48,8 +48,8 @@ global_time_step 0, max_bin_difference 3); the figures with global steps are giv
           the IAD scheme (SPH:scheme iad, tools/scenes/*_iad.yml) on the same cases, with issue 14's
           bounds: no NaN and |E/E0 - 1| < 3e-3 on Sedov 3D res 32 (P0 = 1e-6) and Noh 2D res 32; the
           Noh plateau within 10% of 16; the square's L1_P_rel (res 128, SWIFT's 64^2) and Gresho's L1
-          v_phi (res 64) below SWIFT-SPHENIX's (0.025, 0.111: issue 14's table); the KH growth rate at res 128, fitted
-          over 0.1 <= t <= 0.5 (run to t = 0.6), within 20% of linear theory.
+          v_phi (res 64) below SWIFT-SPHENIX's (0.025, 0.111: issue 14's table); the KH growth rate at
+          res 128, fitted over 0.1 <= t <= 0.5 (run to t = 0.6), within 20% of linear theory.
           Measured: Sedov E/E0 - 1 = +1.1e-3 (before the kicks' energy balance, physics/
           integrator.hpp, and with one bin: -1.2e-3), density peak at 0.967 R_shock; Noh plateau 0.911
           of 16, E/E0 - 1 = 7.8e-5; square 0.0204; Gresho 0.0483; KH 0.839 of linear.
