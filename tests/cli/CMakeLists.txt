@@ -49,8 +49,9 @@ sphtask_cli_test(cli_sod_density_energy sod_convergence.py density_energy)
 sphtask_cli_test(cli_score_clump score_clump.py)
 # Hard cases through tools/scenes/*.yml: Sedov 3D (energy, front radius), Noh 2D plateau, square, Gresho, KH growth.
 sphtask_cli_test(cli_hard_cases hard_cases.py)
-# The same cases with the IAD scheme (SPH:scheme iad), in three tests of their own: under ASan the
-# shocks (Sedov, Noh) took 211 s and the flows (square, Gresho) with KH 558 s of the 900-s timeout.
+# The same cases with the IAD scheme (SPH:scheme iad), in three tests of their own: under ASan (CI on
+# 4c0c03a) the shocks (Sedov, Noh) took 202 s, the flows (the square at res 128, Gresho) 435 s and KH
+# 276 s of the 900-s timeout.
 sphtask_cli_test(cli_hard_cases_iad_shocks hard_cases.py iad_shocks)
 sphtask_cli_test(cli_hard_cases_iad_flows hard_cases.py iad_flows)
 sphtask_cli_test(cli_hard_cases_iad_kh hard_cases.py iad_kh)

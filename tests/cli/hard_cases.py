@@ -43,8 +43,8 @@ global_time_step 0, max_bin_difference 3); the figures with global steps are giv
           wake-ups: the fit to a mode that barely grows is noisy), amplitude 0.0015 at t = 1.
   iad     (hard_cases.py SPHTASK_BIN iad_shocks | iad_flows | iad_kh: ctests of their own,
           cli_hard_cases_iad_shocks for Sedov and Noh, _flows for the square and Gresho, _kh for KH;
-          under ASan the flows with KH took 558 s of a sanitizer test's 900-s timeout, and the
-          shocks 211 s)
+          under ASan the flows took 435 s of a sanitizer test's 900-s timeout with the square at
+          res 128, KH 276 s and the shocks 202 s)
           the IAD scheme (SPH:scheme iad, tools/scenes/*_iad.yml) on the same cases, with issue 14's
           bounds: no NaN and |E/E0 - 1| < 3e-3 on Sedov 3D res 32 (P0 = 1e-6) and Noh 2D res 32; the
           Noh plateau within 10% of 16; the square's L1_P_rel (res 128, SWIFT's 64^2) and Gresho's L1
